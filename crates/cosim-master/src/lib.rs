@@ -1,1 +1,32 @@
-//! (being written)
+//! An FMI 2.0 Co-Simulation master.
+//!
+//! - [`Fmu::load`] opens any FMI 2.0 Co-Simulation FMU (spec 2.3): unpacks it into a temporary
+//!   folder, reads its modelDescription.xml ([`ModelDescription`]), loads
+//!   `binaries/linux64/<modelIdentifier>.so` and resolves its functions once.
+//! - [`Instance`] is a safe instance: every FMI call returns a `Result` whose error names the
+//!   instance, the function, the status and the messages the FMU logged.
+//! - [`CoSimulation`] connects several instances, steps them at a fixed communication step
+//!   (Gauss-Seidel or Jacobi), records outputs and stops at a time or on a Boolean output.
+//! - [`conformance`] checks that a controller FMU can drive the CiscreaAuv plant.
+//!
+//! `unsafe` is confined to the `loader` module.
+#![deny(unsafe_code)]
+
+pub mod archive;
+pub mod conformance;
+pub mod cosim;
+pub mod error;
+mod loader;
+pub mod logging;
+pub mod model_description;
+
+pub use cosim::{
+    CoSimulation, Connection, Order, Recording, SimulationResult, StopCondition, StopReason,
+    VariablePath,
+};
+pub use error::{CoSimError, FailureStatus, FmuError, LoadError, ModelDescriptionError};
+pub use loader::{Fmu, FmuState, Instance, PLATFORM_FOLDER, StepStatus, file_uri};
+pub use logging::{LogMessage, LogOptions, LogStatus};
+pub use model_description::{
+    BaseType, Causality, ModelDescription, ScalarVariable, StartValue, Variability,
+};

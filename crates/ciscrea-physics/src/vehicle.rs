@@ -1,0 +1,189 @@
+//! The plant as the FMU uses it: parameters, state, inputs and a step that integrates one
+//! communication step with internal RK4 sub-steps.
+
+use nalgebra::{Vector3, Vector6};
+use serde::{Deserialize, Serialize};
+
+use crate::dynamics::{Plant, PlantInputs};
+use crate::integrator::{rk4_step, sub_steps};
+use crate::kinematics::{euler_from_quaternion, quaternion_from_euler};
+use crate::params::{ParamError, VehicleParams};
+use crate::state::State;
+use crate::thrusters::{THRUSTER_COUNT, target_thrust_n};
+
+/// Why a step failed. The vehicle keeps the state it had before the step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StepError {
+    /// The step size is not a positive finite number, s.
+    InvalidStepSize(f64),
+    /// The integration produced a non-finite state (an input or parameter out of any
+    /// physical range, or an unstable internal step).
+    NonFiniteState { step_s: f64 },
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::InvalidStepSize(h) => write!(f, "step size {h} s is not positive"),
+            StepError::NonFiniteState { step_s } => write!(
+                f,
+                "the vehicle's state turned non-finite during a step of {step_s} s \
+                 (inputs or parameters out of range, or internal_step too large); \
+                 the state before the step is kept"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// The Ciscrea plant: the equations, the state, and the inputs (thruster commands, current).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Vehicle {
+    plant: Plant,
+    state: State,
+    /// Thruster commands as set, before saturation, fraction of full thrust.
+    commands: [f64; THRUSTER_COUNT],
+    /// Ocean current v_c in NED, m/s.
+    current_ned: Vector3<f64>,
+}
+
+impl Vehicle {
+    /// A vehicle at the parameters' initial pose and velocity, thrust zero, commands zero, no
+    /// current.
+    pub fn new(params: VehicleParams) -> Result<Self, ParamError> {
+        let eta0 = params.initial_eta;
+        let state = State {
+            position_m: Vector3::new(eta0[0], eta0[1], eta0[2]),
+            attitude: quaternion_from_euler(eta0[3], eta0[4], eta0[5]),
+            nu: params.initial_nu,
+            thrust_n: Vector6::zeros(),
+        };
+        Ok(Self {
+            plant: Plant::new(params)?,
+            state,
+            commands: [0.0; THRUSTER_COUNT],
+            current_ned: Vector3::zeros(),
+        })
+    }
+
+    pub fn params(&self) -> &VehicleParams {
+        self.plant.params()
+    }
+
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// Command of thruster `index` (0-based), fraction of full thrust; saturated to [-1, 1]
+    /// when used.
+    pub fn set_command(&mut self, index: usize, command: f64) {
+        self.commands[index] = command;
+    }
+
+    pub fn set_commands(&mut self, commands: [f64; THRUSTER_COUNT]) {
+        self.commands = commands;
+    }
+
+    pub fn commands(&self) -> &[f64; THRUSTER_COUNT] {
+        &self.commands
+    }
+
+    /// Ocean current in NED, m/s (constant until set again).
+    pub fn set_current_ned(&mut self, current_ned: Vector3<f64>) {
+        self.current_ned = current_ned;
+    }
+
+    pub fn current_ned(&self) -> &Vector3<f64> {
+        &self.current_ned
+    }
+
+    /// Position [x, y, z] in NED, m.
+    pub fn position_m(&self) -> Vector3<f64> {
+        self.state.position_m
+    }
+
+    /// Euler angles [phi, theta, psi], rad (phi, psi in (-pi, pi], theta in [-pi/2, pi/2]).
+    pub fn euler_rad(&self) -> Vector3<f64> {
+        euler_from_quaternion(&self.state.attitude)
+    }
+
+    /// eta = [x, y, z, phi, theta, psi] (eq. 1).
+    pub fn eta(&self) -> Vector6<f64> {
+        let p = self.position_m();
+        let angles = self.euler_rad();
+        Vector6::new(p.x, p.y, p.z, angles.x, angles.y, angles.z)
+    }
+
+    /// nu = [u, v, w, p, q, r] (eq. 1).
+    pub fn nu(&self) -> Vector6<f64> {
+        self.state.nu
+    }
+
+    /// Steady thrust the current commands ask for (after saturation and dead zone), N.
+    pub fn target_thrust_n(&self) -> Vector6<f64> {
+        let params = self.params();
+        Vector6::from_fn(|i, _| {
+            target_thrust_n(self.commands[i], params.thrust_max_n, params.dead_zone)
+        })
+    }
+
+    /// Thrust delivered by thruster `index` (0-based), N: the lag's state, or, without lag
+    /// (time constant 0), the target of the present command.
+    pub fn thrust_of(&self, index: usize) -> f64 {
+        let params = self.params();
+        if params.thruster_time_constant_s > 0.0 {
+            self.state.thrust_n[index]
+        } else {
+            target_thrust_n(self.commands[index], params.thrust_max_n, params.dead_zone)
+        }
+    }
+
+    /// Thrust delivered by each thruster, N.
+    pub fn thrust_n(&self) -> Vector6<f64> {
+        Vector6::from_fn(|i, _| self.thrust_of(i))
+    }
+
+    /// Kinetic energy 1/2 nu^T (M_RB + M_A) nu, J.
+    pub fn kinetic_energy_j(&self) -> f64 {
+        0.5 * self
+            .state
+            .nu
+            .dot(&(self.plant.mass_matrix() * self.state.nu))
+    }
+
+    /// Advances by `step_s` with the commands and current held constant: whole internal
+    /// steps of `internal_step_s`, then a shorter one for the remainder. Computes into a
+    /// copy and commits only a finite state.
+    pub fn step(&mut self, step_s: f64) -> Result<(), StepError> {
+        if !(step_s > 0.0 && step_s.is_finite()) {
+            return Err(StepError::InvalidStepSize(step_s));
+        }
+        let inputs = PlantInputs {
+            target_thrust_n: self.target_thrust_n(),
+            current_ned: self.current_ned,
+        };
+        let mut x = self.state;
+        if self.params().thruster_time_constant_s <= 0.0 {
+            x.thrust_n = inputs.target_thrust_n;
+        }
+        let f = |s: &State| self.plant.derivative(s, &inputs);
+        let split = sub_steps(step_s, self.params().internal_step_s);
+        let dt = self.params().internal_step_s;
+        for _ in 0..split.whole {
+            x = rk4_step(f, &x, dt);
+        }
+        if split.remainder_s > 0.0 {
+            x = rk4_step(f, &x, split.remainder_s);
+        }
+        if !x.is_finite() {
+            return Err(StepError::NonFiniteState { step_s });
+        }
+        self.state = x;
+        Ok(())
+    }
+}

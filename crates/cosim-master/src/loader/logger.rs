@@ -1,0 +1,103 @@
+//! The importer's callbacks (FMI 2.0 spec 2.1.5): the variadic logger is C
+//! (`csrc/logger.c`, it formats the message), and hands the finished text to [`log_sink`],
+//! which passes it on to the instance's [`LogCollector`].
+
+use std::ffi::CStr;
+use std::os::raw::{c_char, c_void};
+
+use crate::logging::{LogCollector, LogMessage, LogStatus};
+
+unsafe extern "C" {
+    /// `csrc/logger.c`: an `fmi2CallbackLogger`.
+    fn cosim_master_logger(
+        component_environment: fmi2::fmi2ComponentEnvironment,
+        instance_name: fmi2::fmi2String,
+        status: fmi2::fmi2Status,
+        category: fmi2::fmi2String,
+        message: fmi2::fmi2String,
+        ...
+    );
+    /// `csrc/logger.c`: calloc.
+    fn cosim_master_allocate_memory(count: usize, size: usize) -> *mut c_void;
+    /// `csrc/logger.c`: free.
+    fn cosim_master_free_memory(object: *mut c_void);
+}
+
+/// What the component environment pointer points to; the layout of
+/// `cosim_master_log_environment` in `csrc/logger.c`.
+#[repr(C)]
+pub(crate) struct LogEnvironment {
+    sink: unsafe extern "C" fn(
+        context: *mut c_void,
+        instance_name: fmi2::fmi2String,
+        status: fmi2::fmi2Status,
+        category: fmi2::fmi2String,
+        message: fmi2::fmi2String,
+    ),
+    /// A `*const LogCollector`, kept alive by the instance for as long as the FMU may log.
+    context: *mut c_void,
+}
+
+impl LogEnvironment {
+    /// The environment for `collector`; the collector must outlive every use by the FMU.
+    pub(crate) fn new(collector: &LogCollector) -> Self {
+        LogEnvironment {
+            sink: log_sink,
+            context: collector as *const LogCollector as *mut c_void,
+        }
+    }
+}
+
+/// The callback struct for fmi2Instantiate, its environment pointing to `environment`.
+pub(crate) fn callbacks(environment: &LogEnvironment) -> fmi2::fmi2CallbackFunctions {
+    fmi2::fmi2CallbackFunctions {
+        logger: Some(cosim_master_logger),
+        allocateMemory: Some(cosim_master_allocate_memory),
+        freeMemory: Some(cosim_master_free_memory),
+        stepFinished: None,
+        componentEnvironment: environment as *const LogEnvironment as *mut c_void,
+    }
+}
+
+/// A C string as text; NULL as empty.
+///
+/// # Safety
+/// `text` is NULL or a valid NUL-terminated string.
+unsafe fn text(text: *const c_char) -> String {
+    if text.is_null() {
+        String::new()
+    } else {
+        // SAFETY: non-NULL and NUL-terminated (caller's contract).
+        unsafe { CStr::from_ptr(text) }
+            .to_string_lossy()
+            .into_owned()
+    }
+}
+
+/// Receives the formatted message from `csrc/logger.c`.
+unsafe extern "C" fn log_sink(
+    context: *mut c_void,
+    instance_name: fmi2::fmi2String,
+    status: fmi2::fmi2Status,
+    category: fmi2::fmi2String,
+    message: fmi2::fmi2String,
+) {
+    if context.is_null() {
+        return;
+    }
+    // A panic must not unwind into the FMU's C frames.
+    let _ = std::panic::catch_unwind(|| {
+        // SAFETY: `context` is the collector of `LogEnvironment::new`, alive while the
+        // instance exists; the strings come from the FMU as NUL-terminated C strings.
+        let collector = unsafe { &*(context as *const LogCollector) };
+        let entry = unsafe {
+            LogMessage {
+                instance: text(instance_name),
+                status: LogStatus::from_raw(status as i32),
+                category: text(category),
+                message: text(message),
+            }
+        };
+        collector.push(entry);
+    });
+}

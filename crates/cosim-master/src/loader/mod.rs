@@ -1,0 +1,171 @@
+//! Opening an FMU: unpack, read modelDescription.xml, load the shared library, resolve the
+//! functions (FMI 2.0 spec 2.3, 2.4), and instantiate it. The only module with `unsafe`.
+#![allow(unsafe_code)]
+
+mod functions;
+mod instance;
+mod logger;
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use libloading::Library;
+
+pub use instance::{FmuState, Instance, StepStatus};
+
+use crate::archive::{self, TempDir};
+use crate::error::LoadError;
+use crate::model_description::ModelDescription;
+use functions::Functions;
+
+/// The platform folder of `binaries/` this master loads from (spec 2.3).
+pub const PLATFORM_FOLDER: &str = "linux64";
+
+/// A loaded FMU: its unpacked folder, description and binary. Cheap to clone; instances keep
+/// it alive.
+#[derive(Clone)]
+pub struct Fmu {
+    inner: Arc<Loaded>,
+}
+
+/// Fields drop in order: the library closes before the folder holding it is removed.
+pub(crate) struct Loaded {
+    functions: Functions,
+    _library: Library,
+    description: ModelDescription,
+    path: PathBuf,
+    resource_uri: String,
+    dir: TempDir,
+}
+
+impl std::fmt::Debug for Fmu {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Fmu")
+            .field("path", &self.inner.path)
+            .field("model_name", &self.inner.description.model_name)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Fmu {
+    /// Unpacks `path` (a `.fmu`), reads its modelDescription.xml, loads
+    /// `binaries/linux64/<modelIdentifier>.so` and resolves its functions.
+    pub fn load(path: impl AsRef<Path>) -> Result<Fmu, LoadError> {
+        let path = path.as_ref();
+        let dir = archive::unpack(path)?;
+        let xml_path = dir.path().join("modelDescription.xml");
+        let text = std::fs::read_to_string(&xml_path).map_err(|source| LoadError::Io {
+            path: xml_path.clone(),
+            source,
+        })?;
+        let description =
+            ModelDescription::parse(&text).map_err(|source| LoadError::ModelDescription {
+                path: path.to_path_buf(),
+                source,
+            })?;
+        let library_path = dir
+            .path()
+            .join("binaries")
+            .join(PLATFORM_FOLDER)
+            .join(format!("{}.so", description.co_simulation.model_identifier));
+        if !library_path.is_file() {
+            return Err(LoadError::NoBinary {
+                path: path.to_path_buf(),
+                expected: library_path
+                    .strip_prefix(dir.path())
+                    .unwrap_or(&library_path)
+                    .to_path_buf(),
+            });
+        }
+        // SAFETY: loading a library runs its initializers; an FMU's binary is trusted code by
+        // the nature of co-simulation (the user chose to run it).
+        let library =
+            unsafe { Library::new(&library_path) }.map_err(|source| LoadError::Library {
+                path: path.to_path_buf(),
+                library: library_path.clone(),
+                source,
+            })?;
+        // SAFETY: an FMI 2.0 binary exports its functions with the standard's types.
+        let functions = unsafe { Functions::resolve(&library, path, &library_path) }?;
+        let resource_uri = file_uri(&dir.path().join("resources"));
+        Ok(Fmu {
+            inner: Arc::new(Loaded {
+                functions,
+                _library: library,
+                description,
+                path: path.to_path_buf(),
+                resource_uri,
+                dir,
+            }),
+        })
+    }
+
+    pub fn description(&self) -> &ModelDescription {
+        &self.inner.description
+    }
+
+    /// The `.fmu` file this was loaded from.
+    pub fn path(&self) -> &Path {
+        &self.inner.path
+    }
+
+    /// Where the archive was unpacked (removed when the last clone and instance are gone).
+    pub fn unpacked_dir(&self) -> &Path {
+        self.inner.dir.path()
+    }
+
+    /// The `fmuResourceLocation` passed to fmi2Instantiate: a `file://` URI of `resources/`.
+    pub fn resource_uri(&self) -> &str {
+        &self.inner.resource_uri
+    }
+
+    /// fmi2GetVersion and fmi2GetTypesPlatform, e.g. ("2.0", "default").
+    pub fn version_and_platform(&self) -> (String, String) {
+        // SAFETY: both return static NUL-terminated strings (spec 2.1.4).
+        unsafe {
+            (
+                c_text((self.inner.functions.get_version)()),
+                c_text((self.inner.functions.get_types_platform)()),
+            )
+        }
+    }
+
+    /// fmi2Instantiate as a Co-Simulation slave with the GUID of modelDescription.xml.
+    pub fn instantiate(
+        &self,
+        instance_name: &str,
+        options: crate::logging::LogOptions,
+    ) -> Result<Instance, crate::error::FmuError> {
+        Instance::new(self.inner.clone(), instance_name, options)
+    }
+}
+
+/// A NUL-terminated C string as text (NULL as empty).
+///
+/// # Safety
+/// `text` is NULL or a valid NUL-terminated string.
+unsafe fn c_text(text: *const std::os::raw::c_char) -> String {
+    if text.is_null() {
+        return String::new();
+    }
+    // SAFETY: caller's contract.
+    unsafe { std::ffi::CStr::from_ptr(text) }
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// An absolute path as a `file://` URI (RFC 8089), bytes outside RFC 3986's unreserved set
+/// and `/` percent-encoded.
+pub fn file_uri(path: &Path) -> String {
+    let absolute = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    let mut uri = String::from("file://");
+    for byte in absolute.as_os_str().as_encoded_bytes() {
+        match byte {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' | b'/' => {
+                uri.push(*byte as char)
+            }
+            _ => uri.push_str(&format!("%{byte:02X}")),
+        }
+    }
+    uri
+}

@@ -1,0 +1,278 @@
+//! FMU states and their serialized form (spec 2.1.8, "Getting and Setting the Complete FMU
+//! State").
+//!
+//! An FMU state is a boxed [`SavedState`]: a [`StateHeader`] (a tag and the fingerprint of
+//! the FMU's GUID), a clone of the model and the layer's own state (FSM state, clock with its
+//! compensation term and step count, experiment, terminate flag). `#[repr(C)]` puts the header
+//! first for every model type, so a state pointer can be checked before it is used as a
+//! state of this model: a state of another FMU in the same process is refused, not misread.
+//!
+//! Serialized form (all integers little-endian):
+//!
+//! | bytes | content |
+//! |---|---|
+//! | 8 | magic `FMI2RsSt` |
+//! | 4 | format version, u32 ([`FORMAT_VERSION`]) |
+//! | 4 | GUID length n, u32 |
+//! | n | GUID, UTF-8 |
+//! | 8 | payload length m, u64 |
+//! | 8 | FNV-1a 64 checksum of the payload, u64 |
+//! | m | payload: bincode 1.3 (fixed-width integers, little-endian) of (layer state, model) |
+//!
+//! Deserialization refuses, with a message, a wrong magic or version, another GUID, a buffer
+//! shorter than the header says (truncated), a checksum mismatch (corrupted) and a payload
+//! that does not decode. Bytes after the payload are ignored (an importer may pass a larger
+//! buffer than fmi2SerializedFMUstateSize said).
+
+use bincode::Options;
+use fmu_model::FmuModel;
+
+use crate::instance::LayerState;
+
+/// Tag of a live FMU state of this layer.
+pub const STATE_TAG: u64 = u64::from_le_bytes(*b"fmiXstat");
+
+/// Magic of a serialized FMU state.
+pub const MAGIC: [u8; 8] = *b"FMI2RsSt";
+
+/// Version of the serialized format; a change of the layout or of the layer state gives a
+/// new one.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// The first bytes of every FMU state of this layer.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StateHeader {
+    pub tag: u64,
+    pub guid_fingerprint: u64,
+}
+
+/// An FMU state (what an `fmi2FMUstate` points to).
+#[repr(C)]
+pub struct SavedState<M> {
+    pub header: StateHeader,
+    pub model: M,
+    pub layer: LayerState,
+}
+
+/// FNV-1a, 64 bits (Fowler, Noll, Vo): fingerprint of GUIDs and checksum of payloads.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    const OFFSET_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
+    const PRIME: u64 = 0x0000_0100_0000_01b3;
+    bytes.iter().fold(OFFSET_BASIS, |hash, &b| {
+        (hash ^ u64::from(b)).wrapping_mul(PRIME)
+    })
+}
+
+impl StateHeader {
+    pub fn for_guid(guid: &str) -> Self {
+        StateHeader {
+            tag: STATE_TAG,
+            guid_fingerprint: fnv1a(guid.as_bytes()),
+        }
+    }
+}
+
+fn options() -> impl Options {
+    bincode::DefaultOptions::new()
+        .with_fixint_encoding()
+        .with_little_endian()
+}
+
+/// The payload of a state: bincode of (layer state, model).
+pub fn encode_payload<M: FmuModel>(layer: &LayerState, model: &M) -> Result<Vec<u8>, String> {
+    options()
+        .serialize(&(layer, model))
+        .map_err(|e| format!("the model state does not serialize: {e}"))
+}
+
+/// The state of a payload; allocations are limited by the payload's size.
+pub fn decode_payload<M: FmuModel>(payload: &[u8]) -> Result<(LayerState, M), String> {
+    options()
+        .with_limit(payload.len() as u64)
+        .deserialize(payload)
+        .map_err(|e| {
+            format!(
+                "the payload does not decode as a {} state: {e}",
+                std::any::type_name::<M>()
+            )
+        })
+}
+
+const VERSION_LEN: usize = 4;
+const GUID_LEN_LEN: usize = 4;
+const PAYLOAD_LEN_LEN: usize = 8;
+const CHECKSUM_LEN: usize = 8;
+
+/// The size of the header for `guid`.
+pub fn header_len(guid: &str) -> usize {
+    MAGIC.len() + VERSION_LEN + GUID_LEN_LEN + guid.len() + PAYLOAD_LEN_LEN + CHECKSUM_LEN
+}
+
+/// The serialized size of a state with `payload_len` bytes of payload.
+pub fn framed_len(guid: &str, payload_len: usize) -> usize {
+    header_len(guid) + payload_len
+}
+
+/// Writes header and payload to the start of `out` (at least [`framed_len`] bytes).
+pub fn frame_into(guid: &str, payload: &[u8], out: &mut [u8]) -> Result<(), String> {
+    let needed = framed_len(guid, payload.len());
+    if out.len() < needed {
+        return Err(format!(
+            "the buffer has {} bytes, the serialized state needs {needed} \
+             (see fmi2SerializedFMUstateSize)",
+            out.len()
+        ));
+    }
+    let guid_len = u32::try_from(guid.len()).map_err(|_| "GUID too long".to_string())?;
+    let mut at = 0;
+    let mut put = |bytes: &[u8]| {
+        out[at..at + bytes.len()].copy_from_slice(bytes);
+        at += bytes.len();
+    };
+    put(&MAGIC);
+    put(&FORMAT_VERSION.to_le_bytes());
+    put(&guid_len.to_le_bytes());
+    put(guid.as_bytes());
+    put(&(payload.len() as u64).to_le_bytes());
+    put(&fnv1a(payload).to_le_bytes());
+    put(payload);
+    Ok(())
+}
+
+/// A header and payload in a vector (for tests and tools).
+pub fn frame(guid: &str, payload: &[u8]) -> Vec<u8> {
+    let mut out = vec![0; framed_len(guid, payload.len())];
+    frame_into(guid, payload, &mut out).expect("sized to fit");
+    out
+}
+
+/// Reads `bytes` as a serialized state of the FMU with `guid`; the payload, or why not.
+pub fn unframe<'a>(bytes: &'a [u8], guid: &str) -> Result<&'a [u8], String> {
+    let mut rest = bytes;
+    let mut take = |n: usize, what: &str| -> Result<&'a [u8], String> {
+        if rest.len() < n {
+            return Err(format!(
+                "the serialized state is truncated: {} bytes, too short for its {what}",
+                bytes.len()
+            ));
+        }
+        let (head, tail) = rest.split_at(n);
+        rest = tail;
+        Ok(head)
+    };
+    let magic = take(MAGIC.len(), "magic")?;
+    if magic != MAGIC {
+        return Err(format!(
+            "not a serialized state of this FMU layer (magic {magic:02x?}, expected {MAGIC:02x?})"
+        ));
+    }
+    let version = u32::from_le_bytes(take(VERSION_LEN, "version")?.try_into().expect("4 bytes"));
+    if version != FORMAT_VERSION {
+        return Err(format!(
+            "serialized state format version {version}, this FMU reads version {FORMAT_VERSION}"
+        ));
+    }
+    let guid_len = u32::from_le_bytes(
+        take(GUID_LEN_LEN, "GUID length")?
+            .try_into()
+            .expect("4 bytes"),
+    );
+    let stored_guid = take(guid_len as usize, "GUID")?;
+    if stored_guid != guid.as_bytes() {
+        return Err(format!(
+            "the serialized state belongs to the FMU with GUID {:?}, not to this one ({guid:?})",
+            String::from_utf8_lossy(stored_guid)
+        ));
+    }
+    let payload_len = u64::from_le_bytes(
+        take(PAYLOAD_LEN_LEN, "payload length")?
+            .try_into()
+            .expect("8 bytes"),
+    );
+    let checksum = u64::from_le_bytes(take(CHECKSUM_LEN, "checksum")?.try_into().expect("8 bytes"));
+    let payload_len =
+        usize::try_from(payload_len).map_err(|_| "payload length too large".to_string())?;
+    let payload = take(payload_len, "payload")?;
+    if fnv1a(payload) != checksum {
+        return Err("the serialized state is corrupted (payload checksum mismatch)".to_string());
+    }
+    Ok(payload)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GUID: &str = "{01234567-89ab-5cde-8f01-23456789abcd}";
+
+    #[test]
+    fn round_trip() {
+        let payload = b"some payload bytes";
+        let framed = frame(GUID, payload);
+        assert_eq!(framed.len(), header_len(GUID) + payload.len());
+        assert_eq!(&framed[..8], b"FMI2RsSt");
+        assert_eq!(unframe(&framed, GUID).unwrap(), payload);
+    }
+
+    #[test]
+    fn trailing_bytes_are_ignored() {
+        let mut framed = frame(GUID, b"abc");
+        framed.extend_from_slice(&[0xAA; 16]);
+        assert_eq!(unframe(&framed, GUID).unwrap(), b"abc");
+    }
+
+    #[test]
+    fn every_truncation_is_refused() {
+        let framed = frame(GUID, b"0123456789");
+        for len in 0..framed.len() {
+            let err = unframe(&framed[..len], GUID).unwrap_err();
+            assert!(err.contains("truncated"), "length {len}: {err}");
+        }
+    }
+
+    #[test]
+    fn other_guid_is_refused() {
+        let framed = frame(GUID, b"abc");
+        let other = "{11111111-89ab-5cde-8f01-23456789abcd}";
+        let err = unframe(&framed, other).unwrap_err();
+        assert!(err.contains("belongs to the FMU with GUID"), "{err}");
+    }
+
+    #[test]
+    fn wrong_magic_and_version_are_refused() {
+        let mut framed = frame(GUID, b"abc");
+        framed[0] ^= 0xff;
+        assert!(unframe(&framed, GUID).unwrap_err().contains("magic"));
+        let mut framed = frame(GUID, b"abc");
+        framed[8] = 99;
+        assert!(unframe(&framed, GUID).unwrap_err().contains("version 99"));
+    }
+
+    #[test]
+    fn corrupted_payload_is_refused() {
+        let mut framed = frame(GUID, b"payload");
+        let last = framed.len() - 1;
+        framed[last] ^= 0x01;
+        assert!(unframe(&framed, GUID).unwrap_err().contains("corrupted"));
+    }
+
+    #[test]
+    fn small_buffer_is_refused() {
+        let mut out = vec![0; framed_len(GUID, 3) - 1];
+        assert!(frame_into(GUID, b"abc", &mut out).is_err());
+    }
+
+    #[test]
+    fn fnv1a_reference_values() {
+        // Published FNV-1a 64 test vectors (the empty string and "a").
+        assert_eq!(fnv1a(b""), 0xcbf2_9ce4_8422_2325);
+        assert_eq!(fnv1a(b"a"), 0xaf63_dc4c_8601_ec8c);
+    }
+
+    #[test]
+    fn header_is_first_for_any_model_type() {
+        assert_eq!(std::mem::offset_of!(SavedState<u8>, header), 0);
+        assert_eq!(std::mem::offset_of!(SavedState<[f64; 100]>, header), 0);
+    }
+}

@@ -1,0 +1,537 @@
+//! One FMU instance: the model, the layer's own state, the logger; and the calls that move
+//! it through the state machine (spec 2.1.6 to 2.1.8 and 4.2.2 to 4.2.3), in safe Rust.
+
+use std::ffi::CString;
+use std::path::Path;
+
+use fmi2::{fmi2Discard, fmi2Error, fmi2Fatal, fmi2OK, fmi2Status, fmi2Warning};
+use fmu_model::{Experiment, FmuModel, InstantiationContext, ModelError, Severity, StepRequest};
+use serde::{Deserialize, Serialize};
+
+use crate::clock::Clock;
+use crate::fsm::State;
+use crate::logging::{LOG_CALLS, LOG_EVENTS, Logger, ModelLog};
+use crate::resource_uri::{self, ResourceLocation};
+use crate::table::ModelTable;
+
+/// The experiment of fmi2SetupExperiment (or the default when it was not called: start at
+/// 0 s, no stop time, no tolerance).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExperimentRecord {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+impl ExperimentRecord {
+    pub const DEFAULT: ExperimentRecord = ExperimentRecord {
+        start_time: 0.0,
+        stop_time: None,
+        tolerance: None,
+    };
+
+    fn to_experiment(self) -> Experiment {
+        Experiment {
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            tolerance: self.tolerance,
+        }
+    }
+}
+
+/// Everything of the layer that an FMU state must restore besides the model.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LayerState {
+    pub state: State,
+    pub clock: Clock,
+    pub experiment: ExperimentRecord,
+    /// The model asked to terminate (fmi2GetBooleanStatus(fmi2Terminated)).
+    pub terminate_requested: bool,
+}
+
+impl LayerState {
+    pub fn new() -> Self {
+        LayerState {
+            state: State::Instantiated,
+            clock: Clock::new(ExperimentRecord::DEFAULT.start_time),
+            experiment: ExperimentRecord::DEFAULT,
+            terminate_requested: false,
+        }
+    }
+}
+
+impl Default for LayerState {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// An instance of model `M`.
+pub struct Instance<M: FmuModel> {
+    pub table: &'static ModelTable,
+    pub log: Logger,
+    pub context: InstantiationContext,
+    pub model: M,
+    pub layer: LayerState,
+    /// The strings of the last fmi2GetString, valid until the next one.
+    pub strings: Vec<CString>,
+    /// Previous values of a fmi2SetReal batch, to undo it if the model refuses an entry.
+    pub undo_real: Vec<f64>,
+}
+
+/// What fmi2Instantiate passes, checked for NULL and UTF-8 already.
+pub struct InstantiateRequest<'a> {
+    pub instance_name: &'a str,
+    pub co_simulation: bool,
+    pub guid: Option<&'a str>,
+    pub resource_location: Option<&'a str>,
+}
+
+/// The resource folder of a location, or why there is none.
+fn resource_dir(location: Option<&str>) -> Result<std::path::PathBuf, String> {
+    let location = location.ok_or_else(|| "no resource location (NULL)".to_string())?;
+    match resource_uri::parse(location)? {
+        ResourceLocation::Local(path) => {
+            if Path::new(&path).is_dir() {
+                Ok(path)
+            } else {
+                Err(format!(
+                    "resource location {location:?} is not a folder ({} does not exist)",
+                    path.display()
+                ))
+            }
+        }
+        ResourceLocation::Unusable(reason) => Err(reason),
+    }
+}
+
+impl<M: FmuModel> Instance<M> {
+    /// fmi2Instantiate (spec 2.1.5) after the pointer checks: refuses ModelExchange, another
+    /// GUID, and a missing resource folder when the model needs one.
+    pub fn instantiate(
+        table: &'static ModelTable,
+        log: Logger,
+        request: &InstantiateRequest<'_>,
+    ) -> Option<Box<Self>> {
+        let fail = |message: String| {
+            log.error(&format!("fmi2Instantiate: {message}"));
+            None
+        };
+        if !request.co_simulation {
+            return fail(format!(
+                "{} is a Co-Simulation FMU only; fmuType fmi2ModelExchange is not supported",
+                table.info.model_identifier
+            ));
+        }
+        match request.guid {
+            Some(guid) if guid == table.guid => {}
+            Some(guid) => {
+                return fail(format!(
+                    "GUID {guid:?} is not this FMU's GUID {:?} (modelDescription.xml and \
+                     binary do not belong together)",
+                    table.guid
+                ));
+            }
+            None => return fail("fmuGUID is NULL".to_string()),
+        }
+        let resource_dir = match resource_dir(request.resource_location) {
+            Ok(dir) => Some(dir),
+            Err(reason) if table.info.needs_resources => {
+                return fail(format!(
+                    "{} reads files from its resources folder, but: {reason}",
+                    table.info.model_identifier
+                ));
+            }
+            Err(_) => None,
+        };
+        let context = InstantiationContext {
+            instance_name: request.instance_name.to_string(),
+            resource_dir,
+        };
+        let model = match M::instantiate(&context) {
+            Ok(model) => model,
+            Err(e) => return fail(format!("the model refused: {}", e.message)),
+        };
+        log.info_with(LOG_EVENTS, || {
+            format!(
+                "fmi2Instantiate: {} instance {:?} created",
+                table.info.model_identifier, request.instance_name
+            )
+        });
+        Some(Box::new(Instance {
+            table,
+            log,
+            context,
+            model,
+            layer: LayerState::new(),
+            strings: Vec::new(),
+            undo_real: Vec::new(),
+        }))
+    }
+
+    /// An error of the model: logged, and the instance moves to the error or fatal state.
+    pub fn model_failed(&mut self, function: &str, error: &ModelError) -> fmi2Status {
+        let message = format!("{function}: {}", error.message);
+        match error.severity {
+            Severity::Error => {
+                self.layer.state = State::Error;
+                self.log.error(&message);
+                fmi2Error
+            }
+            Severity::Fatal => {
+                self.layer.state = State::Fatal;
+                self.log.fatal(&message);
+                fmi2Fatal
+            }
+        }
+    }
+
+    /// An argument error: logged, the state does not change.
+    pub fn refuse(&self, message: &str) -> fmi2Status {
+        self.log.error(message);
+        fmi2Error
+    }
+
+    /// fmi2SetupExperiment (spec 2.1.6).
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> fmi2Status {
+        self.log.info_with(LOG_CALLS, || {
+            format!(
+                "fmi2SetupExperiment(tolerance={tolerance:?}, startTime={start_time}, \
+                 stopTime={stop_time:?})"
+            )
+        });
+        if !start_time.is_finite() {
+            return self.refuse(&format!(
+                "fmi2SetupExperiment: startTime {start_time} is not finite"
+            ));
+        }
+        if let Some(stop) = stop_time {
+            if !stop.is_finite() {
+                return self.refuse(&format!(
+                    "fmi2SetupExperiment: stopTime {stop} is not finite"
+                ));
+            }
+            if stop < start_time {
+                return self.refuse(&format!(
+                    "fmi2SetupExperiment: stopTime {stop} is before startTime {start_time}"
+                ));
+            }
+        }
+        if let Some(tol) = tolerance.filter(|&tol| !(tol.is_finite() && tol > 0.0)) {
+            return self.refuse(&format!(
+                "fmi2SetupExperiment: tolerance {tol} is not a positive number"
+            ));
+        }
+        self.layer.experiment = ExperimentRecord {
+            start_time,
+            stop_time,
+            tolerance,
+        };
+        self.layer.clock = Clock::new(start_time);
+        fmi2OK
+    }
+
+    /// fmi2EnterInitializationMode (spec 2.1.6).
+    pub fn enter_initialization_mode(&mut self) -> fmi2Status {
+        self.log
+            .info_with(LOG_CALLS, || "fmi2EnterInitializationMode()".to_string());
+        let experiment = self.layer.experiment.to_experiment();
+        let mut log = ModelLog::new(&self.log);
+        match self.model.enter_initialization(&experiment, &mut log) {
+            Ok(()) => {
+                self.layer.clock = Clock::new(experiment.start_time);
+                self.layer.state = State::InitializationMode;
+                fmi2OK
+            }
+            Err(e) => self.model_failed("fmi2EnterInitializationMode", &e),
+        }
+    }
+
+    /// fmi2ExitInitializationMode (spec 2.1.6): the model checks its parameters and computes
+    /// its initial outputs.
+    pub fn exit_initialization_mode(&mut self) -> fmi2Status {
+        self.log
+            .info_with(LOG_CALLS, || "fmi2ExitInitializationMode()".to_string());
+        let mut log = ModelLog::new(&self.log);
+        match self.model.exit_initialization(&mut log) {
+            Ok(()) => {
+                self.layer.state = State::StepComplete;
+                self.log.info_with(LOG_EVENTS, || {
+                    format!("initialized at t = {} s", self.layer.experiment.start_time)
+                });
+                fmi2OK
+            }
+            Err(e) => self.model_failed("fmi2ExitInitializationMode", &e),
+        }
+    }
+
+    /// fmi2Terminate (spec 2.1.6).
+    pub fn terminate(&mut self) -> fmi2Status {
+        self.log
+            .info_with(LOG_CALLS, || "fmi2Terminate()".to_string());
+        self.layer.state = State::Terminated;
+        fmi2OK
+    }
+
+    /// fmi2Reset (spec 2.1.6): back to the state right after fmi2Instantiate.
+    pub fn reset(&mut self) -> fmi2Status {
+        self.log.info_with(LOG_CALLS, || "fmi2Reset()".to_string());
+        match self.model.reset(&self.context) {
+            Ok(()) => {
+                self.layer = LayerState::new();
+                fmi2OK
+            }
+            Err(e) => self.model_failed("fmi2Reset", &e),
+        }
+    }
+
+    /// fmi2DoStep (spec 4.2.2). Bad arguments (a step that is not positive and finite, a
+    /// communication point that is not the FMU's time, a step past the stop time) are refused
+    /// with fmi2Error and change nothing; an error of the model moves to the error state.
+    pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> fmi2Status {
+        self.log.info_with(LOG_CALLS, || {
+            format!(
+                "fmi2DoStep(currentCommunicationPoint={current_communication_point}, \
+                 communicationStepSize={step_size})"
+            )
+        });
+        let clock = self.layer.clock;
+        if !(step_size.is_finite() && step_size > 0.0) {
+            return self.refuse(&format!(
+                "fmi2DoStep: communicationStepSize {step_size} s is not a positive finite \
+                 number"
+            ));
+        }
+        if !current_communication_point.is_finite() {
+            return self.refuse(&format!(
+                "fmi2DoStep: currentCommunicationPoint {current_communication_point} s is not \
+                 finite"
+            ));
+        }
+        if !clock.matches(current_communication_point, step_size) {
+            return self.refuse(&format!(
+                "fmi2DoStep: currentCommunicationPoint {current_communication_point} s is not \
+                 the FMU's time {} s (difference {:e} s, tolerance {:e} s for a step of {} s \
+                 after {} steps)",
+                clock.time(),
+                current_communication_point - clock.time(),
+                clock.tolerance(current_communication_point, step_size),
+                step_size,
+                clock.steps()
+            ));
+        }
+        let time = clock.time();
+        if let Some(stop) = self.layer.experiment.stop_time {
+            let end = time + step_size;
+            if end - stop > clock.tolerance(stop, step_size) {
+                return self.refuse(&format!(
+                    "fmi2DoStep: a step of {step_size} s from {time} s ends at {end} s, past the \
+                     stop time {stop} s given to fmi2SetupExperiment"
+                ));
+            }
+        }
+        let request = StepRequest {
+            time,
+            step_size,
+            step_index: clock.steps(),
+        };
+        let mut log = ModelLog::new(&self.log);
+        match self.model.do_step(&request, &mut log) {
+            Ok(outcome) => {
+                self.layer.clock.advance(step_size);
+                if outcome.terminate {
+                    self.layer.terminate_requested = true;
+                    self.layer.state = State::StepFailed;
+                    self.log.discard(&format!(
+                        "fmi2DoStep: the model asks to terminate the simulation at t = {} s \
+                         (fmi2GetBooleanStatus(fmi2Terminated) is now true)",
+                        self.layer.clock.time()
+                    ));
+                    fmi2Discard
+                } else if outcome.warning {
+                    fmi2Warning
+                } else {
+                    fmi2OK
+                }
+            }
+            Err(e) => self.model_failed("fmi2DoStep", &e),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::PathBuf;
+
+    use fmi2::{fmi2Discard, fmi2Error, fmi2OK};
+    use fmu_model::{
+        DefaultExperiment, Log, ModelInfo, ModelResult, StepOutcome, StepRequest, ValueReference,
+        Variable,
+    };
+
+    use super::*;
+    use crate::table::table_of;
+
+    /// A model that reads its resources folder and counts steps; it asks to terminate at
+    /// step `TERMINATE_AT`.
+    #[derive(Clone, Debug, Serialize, Deserialize)]
+    struct Files {
+        dir: Option<PathBuf>,
+        steps: u64,
+        requests: Vec<(f64, f64, u64)>,
+    }
+
+    const TERMINATE_AT: u64 = 5;
+
+    impl FmuModel for Files {
+        fn info() -> ModelInfo {
+            ModelInfo {
+                model_name: "Files",
+                model_identifier: "Files",
+                description: "",
+                author: "",
+                version: "",
+                copyright: "",
+                license: "",
+                default_experiment: DefaultExperiment {
+                    start_time: 0.0,
+                    stop_time: 1.0,
+                    tolerance: None,
+                    step_size: 0.1,
+                },
+                log_categories: &[],
+                needs_resources: true,
+                resources: Vec::new(),
+                documentation: "",
+            }
+        }
+        fn variables() -> Vec<Variable> {
+            vec![Variable::real(0, "y", "").output()]
+        }
+        fn instantiate(context: &InstantiationContext) -> ModelResult<Self> {
+            Ok(Files {
+                dir: context.resource_dir.clone(),
+                steps: 0,
+                requests: Vec::new(),
+            })
+        }
+        fn get_real(&self, _vr: ValueReference) -> ModelResult<f64> {
+            Ok(self.steps as f64)
+        }
+        fn set_real(&mut self, vr: ValueReference, _value: f64) -> ModelResult<()> {
+            Err(ModelError::unknown_value_reference("Real", vr))
+        }
+        fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
+            Ok(())
+        }
+        fn do_step(&mut self, r: &StepRequest, _log: &mut dyn Log) -> ModelResult<StepOutcome> {
+            self.steps += 1;
+            self.requests.push((r.time, r.step_size, r.step_index));
+            Ok(StepOutcome {
+                warning: false,
+                terminate: self.steps == TERMINATE_AT,
+            })
+        }
+    }
+
+    fn instantiate(location: Option<&str>) -> Option<Box<Instance<Files>>> {
+        let table = table_of::<Files>().unwrap();
+        let log = Logger::new(None, std::ptr::null_mut(), "t", &table.categories, false);
+        let request = InstantiateRequest {
+            instance_name: "t",
+            co_simulation: true,
+            guid: Some(&table.guid),
+            resource_location: location,
+        };
+        Instance::instantiate(table, log, &request)
+    }
+
+    fn temp_dir(name: &str) -> PathBuf {
+        let dir =
+            std::env::temp_dir().join(format!("fmi-export-test-{}-{name}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    #[test]
+    fn a_model_that_needs_resources_needs_a_folder() {
+        assert!(instantiate(None).is_none());
+        assert!(instantiate(Some("http://example.org/r")).is_none());
+        assert!(instantiate(Some("file:///no/such/folder/anywhere")).is_none());
+        let dir = temp_dir("with space");
+        let uri = format!("file://{}", dir.display()).replace(' ', "%20");
+        let inst = instantiate(Some(&uri)).expect("folder exists");
+        assert_eq!(inst.model.dir.as_deref(), Some(dir.as_path()));
+        let short = format!("file:{}", dir.display()).replace(' ', "%20");
+        assert!(instantiate(Some(&short)).is_some());
+        std::fs::remove_dir(&dir).unwrap();
+    }
+
+    #[test]
+    fn wrong_guid_and_model_exchange_are_refused() {
+        let table = table_of::<Files>().unwrap();
+        let dir = temp_dir("guid");
+        let uri = format!("file://{}", dir.display());
+        for (co_simulation, guid) in [(true, "{other}"), (false, table.guid.as_str())] {
+            let log = Logger::new(None, std::ptr::null_mut(), "t", &table.categories, false);
+            let request = InstantiateRequest {
+                instance_name: "t",
+                co_simulation,
+                guid: Some(guid),
+                resource_location: Some(&uri),
+            };
+            assert!(Instance::<Files>::instantiate(table, log, &request).is_none());
+        }
+        std::fs::remove_dir(&dir).unwrap();
+    }
+
+    #[test]
+    fn step_arguments_are_checked_and_the_model_gets_the_fmu_time() {
+        let dir = temp_dir("steps");
+        let mut inst = instantiate(Some(&format!("file://{}", dir.display()))).unwrap();
+        assert_eq!(inst.setup_experiment(None, 2.0, Some(3.0)), fmi2OK);
+        assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+        assert_eq!(inst.exit_initialization_mode(), fmi2OK);
+        let h = 0.25;
+        assert_eq!(inst.do_step(2.0, 0.0), fmi2Error);
+        assert_eq!(inst.do_step(2.0 + h / 2.0, h), fmi2Error);
+        assert_eq!(inst.do_step(2.0, 1.5), fmi2Error); // past stop time 3 s
+        assert_eq!(inst.layer.state, State::StepComplete);
+        assert!(
+            inst.model.requests.is_empty(),
+            "refused steps reach no model"
+        );
+        // The importer's time within tolerance: the model sees the FMU's own time.
+        assert_eq!(inst.do_step(2.0 + 1e-9 * h, h), fmi2OK);
+        assert_eq!(inst.model.requests[0], (2.0, h, 0));
+        for i in 1..4 {
+            assert_eq!(inst.do_step(2.0 + f64::from(i) * h, h), fmi2OK);
+        }
+        assert_eq!(inst.model.requests[3], (2.75, h, 3));
+        // At the stop time now: one more step would end at 3.25 s, past it.
+        assert_eq!(inst.do_step(3.0, h), fmi2Error);
+        assert_eq!(inst.layer.clock.time(), 3.0);
+        std::fs::remove_dir(&dir).unwrap();
+    }
+
+    #[test]
+    fn terminate_request_is_discard_and_step_failed() {
+        let dir = temp_dir("terminate");
+        let mut inst = instantiate(Some(&format!("file://{}", dir.display()))).unwrap();
+        assert_eq!(inst.enter_initialization_mode(), fmi2OK);
+        assert_eq!(inst.exit_initialization_mode(), fmi2OK);
+        for i in 0..TERMINATE_AT - 1 {
+            assert_eq!(inst.do_step(i as f64 * 0.1, 0.1), fmi2OK);
+        }
+        assert_eq!(inst.do_step(0.4, 0.1), fmi2Discard);
+        assert_eq!(inst.layer.state, State::StepFailed);
+        assert!(inst.layer.terminate_requested);
+        assert!((inst.layer.clock.time() - 0.5).abs() < 1e-15);
+        std::fs::remove_dir(&dir).unwrap();
+    }
+}

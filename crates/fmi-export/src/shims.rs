@@ -1,0 +1,918 @@
+//! The generic bodies of the exported `fmi2*` functions: `export_fmu!` makes one
+//! `extern "C"` function per FMI function that calls the one here of the same name.
+//!
+//! Each shim: refuses a NULL instance (fmi2Error, nothing to log to), checks the state table
+//! ([`crate::fsm::allowed`]), turns pointer arguments into references and slices (NULL,
+//! alignment, length), and runs the safe code inside `catch_unwind`: a panic becomes
+//! fmi2Fatal, the instance moves to the fatal state and the panic message goes to the logger;
+//! the host process never aborts.
+//!
+//! # Safety (of every `unsafe fn` here)
+//! The arguments are those of the FMI 2.0 function of the same name, with the C caller's
+//! obligations of the standard: `c` is NULL or an instance returned by [`instantiate`] of the
+//! same model type and not yet freed; array pointers point to as many elements as their
+//! length says; strings are NUL-terminated; FMU states come from this FMU. Calls on one
+//! instance are not concurrent (spec 2.1.4: an instance is not thread-safe).
+
+use std::any::Any;
+use std::ffi::{c_char, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use fmi2::{
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2CoSimulation, fmi2Component, fmi2Error,
+    fmi2FMUstate, fmi2Fatal, fmi2Integer, fmi2OK, fmi2Real, fmi2Status, fmi2StatusKind, fmi2String,
+    fmi2Type, fmi2ValueReference,
+};
+use fmu_model::FmuModel;
+
+use crate::ffi::{self, PointerError};
+use crate::fmu_state::{self, SavedState, StateHeader};
+use crate::fsm::{self, Function, State};
+use crate::instance::{Instance, InstantiateRequest};
+use crate::logging::{LOG_CALLS, LOG_EVENTS, Logger};
+use crate::table::{self, Categories};
+use crate::{status, values};
+
+/// The text of a panic payload.
+fn panic_message(payload: &(dyn Any + Send)) -> &str {
+    if let Some(s) = payload.downcast_ref::<&str>() {
+        s
+    } else if let Some(s) = payload.downcast_ref::<String>() {
+        s
+    } else {
+        "(a panic without a message)"
+    }
+}
+
+/// Runs `body` on the instance behind `c` if `function` is allowed in its state; a panic
+/// becomes fmi2Fatal.
+///
+/// # Safety
+/// See the module documentation.
+unsafe fn call<M: FmuModel>(
+    c: fmi2Component,
+    function: Function,
+    body: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Error;
+    }
+    // SAFETY: a non-NULL `c` is an instance of `M` from `instantiate` (caller's promise),
+    // used by one thread at a time.
+    let inst = unsafe { &mut *c.cast::<Instance<M>>() };
+    let state = inst.layer.state;
+    if !fsm::allowed(function, state) {
+        inst.log.error(&fsm::wrong_state_message(function, state));
+        return fmi2Error;
+    }
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+        Ok(status) => status,
+        Err(payload) => {
+            inst.layer.state = State::Fatal;
+            inst.log.fatal(&format!(
+                "{}: the model panicked: {} (the instance is now unusable; other instances are \
+                 not affected)",
+                function.name(),
+                panic_message(payload.as_ref())
+            ));
+            fmi2Fatal
+        }
+    }
+}
+
+/// The message for a bad pointer argument, as fmi2Error.
+fn bad_pointer<M: FmuModel>(
+    inst: &Instance<M>,
+    function: Function,
+    argument: &str,
+    len: usize,
+    error: PointerError,
+) -> fmi2Status {
+    inst.refuse(&format!(
+        "{}: {}",
+        function.name(),
+        error.describe(argument, len)
+    ))
+}
+
+/// `fmi2GetTypesPlatform`: `"default"` (spec 2.1.4).
+pub fn get_types_platform() -> *const c_char {
+    fmi2::fmi2TypesPlatform.as_ptr().cast()
+}
+
+/// `fmi2GetVersion`: `"2.0"` (spec 2.1.4).
+pub fn get_version() -> *const c_char {
+    fmi2::fmi2Version.as_ptr().cast()
+}
+
+/// `fmi2SetDebugLogging` (spec 2.1.5).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_debug_logging<M: FmuModel>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    let function = Function::SetDebugLogging;
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let pointers = match ffi::slice(categories, n_categories) {
+                Ok(p) => p,
+                Err(e) => return bad_pointer(inst, function, "categories[]", n_categories, e),
+            };
+            let mut names = Vec::with_capacity(pointers.len());
+            for (i, &p) in pointers.iter().enumerate() {
+                match ffi::c_str(p).map(|s| s.to_str()) {
+                    Some(Ok(name)) => names.push(name),
+                    Some(Err(_)) => {
+                        return inst.refuse(&format!(
+                            "fmi2SetDebugLogging: categories[{i}] is not UTF-8"
+                        ));
+                    }
+                    None => {
+                        return inst
+                            .refuse(&format!("fmi2SetDebugLogging: categories[{i}] is NULL"));
+                    }
+                }
+            }
+            match inst.log.set_debug_logging(logging_on != 0, &names) {
+                Ok(()) => fmi2OK,
+                Err(message) => inst.refuse(&format!("fmi2SetDebugLogging: {message}")),
+            }
+        })
+    }
+}
+
+/// A logger for messages before there is a model table (no categories known).
+fn bare_logger(
+    functions: Option<&fmi2CallbackFunctions>,
+    instance_name: &str,
+    logging_on: bool,
+) -> Logger {
+    static NO_CATEGORIES: Categories = Categories {
+        names: Vec::new(),
+        c_names: Vec::new(),
+    };
+    Logger::new(
+        functions.and_then(|f| f.logger),
+        functions.map_or(std::ptr::null_mut(), |f| f.componentEnvironment),
+        instance_name,
+        &NO_CATEGORIES,
+        logging_on,
+    )
+}
+
+/// `fmi2Instantiate` (spec 2.1.5): NULL on any refusal, with the reason logged. NULL
+/// `functions` or a NULL logger are accepted (messages then go nowhere); the memory callbacks
+/// are never used (`canNotUseMemoryManagementFunctions="true"`).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn instantiate<M: FmuModel>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: pointer arguments as the FMI caller promises (module documentation).
+    let functions = if functions.is_null() || !functions.is_aligned() {
+        None
+    } else {
+        Some(unsafe { &*functions })
+    };
+    let name_c = unsafe { ffi::c_str(instance_name) };
+    let name = name_c.map(|n| n.to_string_lossy().into_owned());
+    let guid = unsafe { ffi::c_str(fmu_guid) }.map(|g| g.to_string_lossy().into_owned());
+    let location =
+        unsafe { ffi::c_str(fmu_resource_location) }.map(|l| l.to_string_lossy().into_owned());
+    let logging_on = logging_on != 0;
+
+    let built = catch_unwind(AssertUnwindSafe(|| {
+        let Some(name) = name.as_deref() else {
+            bare_logger(functions, "", logging_on).error("fmi2Instantiate: instanceName is NULL");
+            return None;
+        };
+        let table = match table::table_of::<M>() {
+            Ok(table) => table,
+            Err(message) => {
+                bare_logger(functions, name, logging_on).error(&format!(
+                    "fmi2Instantiate: the model's variable declarations are invalid: {message}"
+                ));
+                return None;
+            }
+        };
+        let log = Logger::new(
+            functions.and_then(|f| f.logger),
+            functions.map_or(std::ptr::null_mut(), |f| f.componentEnvironment),
+            name,
+            &table.categories,
+            logging_on,
+        );
+        let request = InstantiateRequest {
+            instance_name: name,
+            co_simulation: fmu_type == fmi2CoSimulation,
+            guid: guid.as_deref(),
+            resource_location: location.as_deref(),
+        };
+        Instance::<M>::instantiate(table, log, &request)
+    }));
+    match built {
+        Ok(Some(instance)) => Box::into_raw(instance).cast::<c_void>(),
+        Ok(None) => std::ptr::null_mut(),
+        Err(payload) => {
+            bare_logger(functions, name.as_deref().unwrap_or(""), logging_on).fatal(&format!(
+                "fmi2Instantiate: the model panicked: {}",
+                panic_message(payload.as_ref())
+            ));
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// `fmi2FreeInstance` (spec 2.1.5). NULL is ignored.
+///
+/// # Safety
+/// See the module documentation; `c` is not used afterwards.
+pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    {
+        // SAFETY: as in `call`.
+        let inst = unsafe { &*c.cast::<Instance<M>>() };
+        let state = inst.layer.state;
+        if !fsm::allowed(Function::FreeInstance, state) {
+            inst.log
+                .error(&fsm::wrong_state_message(Function::FreeInstance, state));
+            return;
+        }
+        inst.log.info(LOG_CALLS, "fmi2FreeInstance()");
+    }
+    // SAFETY: `c` came from `Box::into_raw` in `instantiate` and is freed once.
+    let instance = unsafe { Box::from_raw(c.cast::<Instance<M>>()) };
+    if catch_unwind(AssertUnwindSafe(move || drop(instance))).is_err() {
+        // A panicking destructor of the model: what is left leaks; nothing to report to.
+    }
+}
+
+/// `fmi2SetupExperiment` (spec 2.1.6).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn setup_experiment<M: FmuModel>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SetupExperiment, |inst| {
+            inst.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start_time,
+                (stop_time_defined != 0).then_some(stop_time),
+            )
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode` (spec 2.1.6).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::EnterInitializationMode, |inst| {
+            inst.enter_initialization_mode()
+        })
+    }
+}
+
+/// `fmi2ExitInitializationMode` (spec 2.1.6).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn exit_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::ExitInitializationMode, |inst| {
+            inst.exit_initialization_mode()
+        })
+    }
+}
+
+/// `fmi2Terminate` (spec 2.1.6).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    unsafe { call::<M>(c, Function::Terminate, |inst| inst.terminate()) }
+}
+
+/// `fmi2Reset` (spec 2.1.6).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    unsafe { call::<M>(c, Function::Reset, |inst| inst.reset()) }
+}
+
+/// The body of the four fmi2Get* shims.
+///
+/// # Safety
+/// See the module documentation.
+unsafe fn get_values<M: FmuModel, T>(
+    c: fmi2Component,
+    function: Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    get: impl FnOnce(&mut Instance<M>, &[fmi2ValueReference], &mut [T]) -> fmi2Status,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let vrs = match ffi::slice(vr, nvr) {
+                Ok(s) => s,
+                Err(e) => return bad_pointer(inst, function, "vr[]", nvr, e),
+            };
+            let out = match ffi::slice_mut(value, nvr) {
+                Ok(s) => s,
+                Err(e) => return bad_pointer(inst, function, "value[]", nvr, e),
+            };
+            get(inst, vrs, out)
+        })
+    }
+}
+
+/// The body of the fmi2Set* shims for Real, Integer and Boolean.
+///
+/// # Safety
+/// See the module documentation.
+unsafe fn set_values<M: FmuModel, T>(
+    c: fmi2Component,
+    function: Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    set: impl FnOnce(&mut Instance<M>, &[fmi2ValueReference], &[T]) -> fmi2Status,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let vrs = match ffi::slice(vr, nvr) {
+                Ok(s) => s,
+                Err(e) => return bad_pointer(inst, function, "vr[]", nvr, e),
+            };
+            let values = match ffi::slice(value, nvr) {
+                Ok(s) => s,
+                Err(e) => return bad_pointer(inst, function, "value[]", nvr, e),
+            };
+            set(inst, vrs, values)
+        })
+    }
+}
+
+/// `fmi2GetReal` (spec 2.1.7).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe { get_values::<M, _>(c, Function::GetReal, vr, nvr, value, values::get_real) }
+}
+
+/// `fmi2GetInteger` (spec 2.1.7).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_integer<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    unsafe { get_values::<M, _>(c, Function::GetInteger, vr, nvr, value, values::get_integer) }
+}
+
+/// `fmi2GetBoolean` (spec 2.1.7).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_boolean<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe { get_values::<M, _>(c, Function::GetBoolean, vr, nvr, value, values::get_boolean) }
+}
+
+/// `fmi2GetString` (spec 2.1.7): the strings stay valid until the next fmi2GetString.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    unsafe { get_values::<M, _>(c, Function::GetString, vr, nvr, value, values::get_string) }
+}
+
+/// `fmi2SetReal` (spec 2.1.7).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_real<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe { set_values::<M, _>(c, Function::SetReal, vr, nvr, value, values::set_real) }
+}
+
+/// `fmi2SetInteger` (spec 2.1.7).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_integer<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    unsafe { set_values::<M, _>(c, Function::SetInteger, vr, nvr, value, values::set_integer) }
+}
+
+/// `fmi2SetBoolean` (spec 2.1.7).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_boolean<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    unsafe { set_values::<M, _>(c, Function::SetBoolean, vr, nvr, value, values::set_boolean) }
+}
+
+/// `fmi2SetString` (spec 2.1.7).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        set_values::<M, _>(
+            c,
+            Function::SetString,
+            vr,
+            nvr,
+            value,
+            |inst, vrs, pointers| {
+                let args: Vec<values::StringArg<'_>> = pointers
+                    .iter()
+                    .map(|&p| match ffi::c_str(p) {
+                        None => values::StringArg::Null,
+                        Some(s) => match s.to_str() {
+                            Ok(text) => values::StringArg::Text(text),
+                            Err(_) => values::StringArg::NotUtf8,
+                        },
+                    })
+                    .collect();
+                values::set_string(inst, vrs, &args)
+            },
+        )
+    }
+}
+
+/// The FMU state behind `state`, if it is one of this model's.
+///
+/// # Safety
+/// `state` is NULL or a pointer from [`get_fmu_state`] / [`de_serialize_fmu_state`] of some
+/// FMU built with this layer, not yet freed.
+unsafe fn saved_state<'a, M: FmuModel>(
+    inst: &Instance<M>,
+    state: fmi2FMUstate,
+) -> Result<&'a mut SavedState<M>, String> {
+    if state.is_null() {
+        return Err("the FMU state is NULL".to_string());
+    }
+    let header_ptr = state.cast::<StateHeader>();
+    if !header_ptr.is_aligned() {
+        return Err("the FMU state pointer is misaligned: not a state of this FMU".to_string());
+    }
+    // SAFETY: every state of this layer starts with a StateHeader (#[repr(C)], first
+    // field), whatever its model type; the caller promises a state of this layer.
+    let header = unsafe { *header_ptr };
+    if header != StateHeader::for_guid(&inst.table.guid) {
+        return Err(format!(
+            "the FMU state was not made by this FMU ({}, GUID {})",
+            inst.table.info.model_identifier, inst.table.guid
+        ));
+    }
+    // SAFETY: tag and GUID fingerprint say it is a SavedState<M> of this FMU.
+    Ok(unsafe { &mut *state.cast::<SavedState<M>>() })
+}
+
+/// `fmi2GetFMUstate` (spec 2.1.8): a new state if `*FMUstate` is NULL, else the given one
+/// overwritten.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    fmu_state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let function = Function::GetFMUstate;
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let slot = match ffi::out(fmu_state) {
+                Ok(slot) => slot,
+                Err(e) => return bad_pointer(inst, function, "FMUstate", 1, e),
+            };
+            if slot.is_null() {
+                let saved = Box::new(SavedState {
+                    header: StateHeader::for_guid(&inst.table.guid),
+                    model: inst.model.clone(),
+                    layer: inst.layer,
+                });
+                *slot = Box::into_raw(saved).cast::<c_void>();
+            } else {
+                match saved_state::<M>(inst, *slot) {
+                    Ok(saved) => {
+                        saved.model = inst.model.clone();
+                        saved.layer = inst.layer;
+                    }
+                    Err(message) => return inst.refuse(&format!("fmi2GetFMUstate: {message}")),
+                }
+            }
+            fmi2OK
+        })
+    }
+}
+
+/// `fmi2SetFMUstate` (spec 2.1.8): the instance continues from the state, its FSM state
+/// included (so it leaves the error state).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SetFMUstate, |inst| {
+            match saved_state::<M>(inst, fmu_state) {
+                Ok(saved) => {
+                    inst.model = saved.model.clone();
+                    inst.layer = saved.layer;
+                    inst.log.info_with(LOG_EVENTS, || {
+                        format!(
+                            "fmi2SetFMUstate: restored the state at t = {} s ({})",
+                            inst.layer.clock.time(),
+                            inst.layer.state.name()
+                        )
+                    });
+                    fmi2OK
+                }
+                Err(message) => inst.refuse(&format!("fmi2SetFMUstate: {message}")),
+            }
+        })
+    }
+}
+
+/// `fmi2FreeFMUstate` (spec 2.1.8): `*FMUstate == NULL` is a no-op; the pointer is set to
+/// NULL.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn free_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    fmu_state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let function = Function::FreeFMUstate;
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let slot = match ffi::out(fmu_state) {
+                Ok(slot) => slot,
+                Err(e) => return bad_pointer(inst, function, "FMUstate", 1, e),
+            };
+            if slot.is_null() {
+                return fmi2OK;
+            }
+            let state = *slot;
+            match saved_state::<M>(inst, state) {
+                Ok(saved) => {
+                    saved.header.tag = 0; // a stale pointer is no longer taken for a state
+                    // SAFETY: the state came from Box::into_raw in this module; `*slot` is
+                    // set to NULL so the importer does not free it twice.
+                    drop(Box::from_raw(state.cast::<SavedState<M>>()));
+                    *slot = std::ptr::null_mut();
+                    fmi2OK
+                }
+                Err(message) => inst.refuse(&format!("fmi2FreeFMUstate: {message}")),
+            }
+        })
+    }
+}
+
+/// `fmi2SerializedFMUstateSize` (spec 2.1.8).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
+    c: fmi2Component,
+    fmu_state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let function = Function::SerializedFMUstateSize;
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let size = match ffi::out(size) {
+                Ok(size) => size,
+                Err(e) => return bad_pointer(inst, function, "size", 1, e),
+            };
+            let payload = saved_state::<M>(inst, fmu_state)
+                .and_then(|saved| fmu_state::encode_payload(&saved.layer, &saved.model));
+            match payload {
+                Ok(payload) => {
+                    *size = fmu_state::framed_len(&inst.table.guid, payload.len());
+                    fmi2OK
+                }
+                Err(message) => inst.refuse(&format!("fmi2SerializedFMUstateSize: {message}")),
+            }
+        })
+    }
+}
+
+/// `fmi2SerializeFMUstate` (spec 2.1.8): a buffer smaller than
+/// fmi2SerializedFMUstateSize said is refused.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    fmu_state: fmi2FMUstate,
+    serialized_state: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let function = Function::SerializeFMUstate;
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let out = match ffi::slice_mut(serialized_state.cast::<u8>(), size) {
+                Ok(out) => out,
+                Err(e) => return bad_pointer(inst, function, "serializedState[]", size, e),
+            };
+            let framed = saved_state::<M>(inst, fmu_state)
+                .and_then(|saved| fmu_state::encode_payload(&saved.layer, &saved.model))
+                .and_then(|payload| fmu_state::frame_into(&inst.table.guid, &payload, out));
+            match framed {
+                Ok(()) => fmi2OK,
+                Err(message) => inst.refuse(&format!("fmi2SerializeFMUstate: {message}")),
+            }
+        })
+    }
+}
+
+/// `fmi2DeSerializeFMUstate` (spec 2.1.8): a new state if `*FMUstate` is NULL, else the given
+/// one overwritten.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    serialized_state: *const fmi2Byte,
+    size: usize,
+    fmu_state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let function = Function::DeSerializeFMUstate;
+    unsafe {
+        call::<M>(c, function, |inst| {
+            let bytes = match ffi::slice(serialized_state.cast::<u8>(), size) {
+                Ok(bytes) => bytes,
+                Err(e) => return bad_pointer(inst, function, "serializedState[]", size, e),
+            };
+            let slot = match ffi::out(fmu_state) {
+                Ok(slot) => slot,
+                Err(e) => return bad_pointer(inst, function, "FMUstate", 1, e),
+            };
+            let decoded = fmu_state::unframe(bytes, &inst.table.guid)
+                .and_then(fmu_state::decode_payload::<M>)
+                .and_then(|(layer, model)| match layer.state {
+                    State::Fatal | State::StepInProgress => Err(format!(
+                        "the serialized state is in state {}, which can not be restored",
+                        layer.state.name()
+                    )),
+                    _ => Ok((layer, model)),
+                });
+            let (layer, model) = match decoded {
+                Ok(decoded) => decoded,
+                Err(message) => return inst.refuse(&format!("fmi2DeSerializeFMUstate: {message}")),
+            };
+            if slot.is_null() {
+                let saved = Box::new(SavedState {
+                    header: StateHeader::for_guid(&inst.table.guid),
+                    model,
+                    layer,
+                });
+                *slot = Box::into_raw(saved).cast::<c_void>();
+            } else {
+                match saved_state::<M>(inst, *slot) {
+                    Ok(saved) => {
+                        saved.model = model;
+                        saved.layer = layer;
+                    }
+                    Err(message) => {
+                        return inst.refuse(&format!("fmi2DeSerializeFMUstate: {message}"));
+                    }
+                }
+            }
+            fmi2OK
+        })
+    }
+}
+
+/// `fmi2GetDirectionalDerivative` (spec 2.1.9): not provided.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_directional_derivative<M: FmuModel>(
+    c: fmi2Component,
+    _v_unknown_ref: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known_ref: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::GetDirectionalDerivative, |inst| {
+            status::get_directional_derivative(inst)
+        })
+    }
+}
+
+/// `fmi2SetRealInputDerivatives` (spec 4.2.1): not supported.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_real_input_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::SetRealInputDerivatives, |inst| {
+            status::set_real_input_derivatives(inst)
+        })
+    }
+}
+
+/// `fmi2GetRealOutputDerivatives` (spec 4.2.1): not supported.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real_output_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::GetRealOutputDerivatives, |inst| {
+            status::get_real_output_derivatives(inst)
+        })
+    }
+}
+
+/// `fmi2DoStep` (spec 4.2.2).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn do_step<M: FmuModel>(
+    c: fmi2Component,
+    current_communication_point: fmi2Real,
+    communication_step_size: fmi2Real,
+    _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        call::<M>(c, Function::DoStep, |inst| {
+            inst.do_step(current_communication_point, communication_step_size)
+        })
+    }
+}
+
+/// `fmi2CancelStep` (spec 4.2.2).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    unsafe { call::<M>(c, Function::CancelStep, |inst| status::cancel_step(inst)) }
+}
+
+/// `fmi2GetStatus` (spec 4.2.3).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    let function = Function::GetStatus;
+    unsafe {
+        call::<M>(c, function, |inst| match ffi::out(value) {
+            Ok(_) => status::get_status(inst, kind),
+            Err(e) => bad_pointer(inst, function, "value", 1, e),
+        })
+    }
+}
+
+/// `fmi2GetRealStatus` (spec 4.2.3).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_real_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let function = Function::GetRealStatus;
+    unsafe {
+        call::<M>(c, function, |inst| match ffi::out(value) {
+            Ok(value) => status::get_real_status(inst, kind, value),
+            Err(e) => bad_pointer(inst, function, "value", 1, e),
+        })
+    }
+}
+
+/// `fmi2GetIntegerStatus` (spec 4.2.3).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_integer_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    let function = Function::GetIntegerStatus;
+    unsafe {
+        call::<M>(c, function, |inst| match ffi::out(value) {
+            Ok(_) => status::get_integer_status(inst, kind),
+            Err(e) => bad_pointer(inst, function, "value", 1, e),
+        })
+    }
+}
+
+/// `fmi2GetBooleanStatus` (spec 4.2.3).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_boolean_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    let function = Function::GetBooleanStatus;
+    unsafe {
+        call::<M>(c, function, |inst| match ffi::out(value) {
+            Ok(value) => status::get_boolean_status(inst, kind, value),
+            Err(e) => bad_pointer(inst, function, "value", 1, e),
+        })
+    }
+}
+
+/// `fmi2GetStringStatus` (spec 4.2.3).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    let function = Function::GetStringStatus;
+    unsafe {
+        call::<M>(c, function, |inst| match ffi::out(value) {
+            Ok(_) => status::get_string_status(inst, kind),
+            Err(e) => bad_pointer(inst, function, "value", 1, e),
+        })
+    }
+}

@@ -1,0 +1,391 @@
+//! What the layer knows of a model type, built once per process: the variables indexed by
+//! value reference, what may be set when (spec 4.2.4, footnotes of the state table), the GUID
+//! and the log categories.
+//!
+//! The only process-wide data of the layer is the cache of these tables, one per model type
+//! (read-only once built): two instances share nothing mutable.
+
+use std::any::TypeId;
+use std::collections::HashMap;
+use std::ffi::CString;
+use std::sync::{Mutex, OnceLock};
+
+use fmu_model::{
+    Causality, FmuModel, Initial, ModelInfo, STANDARD_LOG_CATEGORIES, ValueReference, Variability,
+    Variable, VariableType,
+};
+
+use crate::fsm::State;
+use crate::logging::to_c_string;
+
+/// The largest value reference the dense index accepts (4 Mi entries of 4 bytes).
+const MAX_VALUE_REFERENCE: ValueReference = 1 << 22;
+
+/// No variable at this value reference.
+const NO_VARIABLE: u32 = u32::MAX;
+
+/// The type of a variable, without its attributes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl Kind {
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+            Kind::String => "String",
+        }
+    }
+}
+
+/// The three states in which variables may be set (spec 4.2.4: fmi2Set* rows).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetPhase {
+    Instantiated = 0,
+    InitializationMode = 1,
+    StepComplete = 2,
+}
+
+impl SetPhase {
+    /// The phase of a state in which fmi2Set* is allowed at all.
+    pub fn of(state: State) -> Option<SetPhase> {
+        match state {
+            State::Instantiated => Some(SetPhase::Instantiated),
+            State::InitializationMode => Some(SetPhase::InitializationMode),
+            State::StepComplete => Some(SetPhase::StepComplete),
+            _ => None,
+        }
+    }
+}
+
+/// One variable with what the value calls check, precomputed.
+#[derive(Clone, Debug)]
+pub struct Entry {
+    pub variable: Variable,
+    pub kind: Kind,
+    /// Why the variable may not be set in each [`SetPhase`] (`None`: it may).
+    pub refusal: [Option<&'static str>; 3],
+    /// Real range, inclusive (infinite where not declared).
+    pub real_min: f64,
+    pub real_max: f64,
+    /// Real: clamp to [min, max] with a warning instead of refusing.
+    pub saturating: bool,
+    /// Integer range, inclusive.
+    pub integer_min: i32,
+    pub integer_max: i32,
+}
+
+/// The spec's default of `initial` where a variable leaves it out (spec 2.2.7, table of
+/// causality and variability); `None` where the attribute does not apply (inputs,
+/// independent).
+fn effective_initial(variable: &Variable) -> Option<Initial> {
+    if variable.initial.is_some() {
+        return variable.initial;
+    }
+    match (variable.causality, variable.variability) {
+        (Causality::Parameter, _) => Some(Initial::Exact),
+        (Causality::CalculatedParameter, _) => Some(Initial::Calculated),
+        (Causality::Input | Causality::Independent, _) => None,
+        (_, Variability::Constant) => Some(Initial::Exact),
+        _ => Some(Initial::Calculated),
+    }
+}
+
+/// Why `variable` may not be set in `phase`, or `None` (spec 4.2.4, footnotes 1, 3 and 6 of
+/// the state table).
+fn refusal(variable: &Variable, phase: SetPhase) -> Option<&'static str> {
+    match variable.causality {
+        Causality::Output => return Some("it is an output, computed by the FMU"),
+        Causality::CalculatedParameter => {
+            return Some("it is a calculated parameter, computed by the FMU");
+        }
+        Causality::Independent => return Some("it is the independent variable"),
+        _ => {}
+    }
+    if variable.variability == Variability::Constant {
+        return Some("it is a constant");
+    }
+    let input = variable.causality == Causality::Input;
+    let initial = effective_initial(variable);
+    match phase {
+        // Footnote 1: initial exact or approx (inputs have a start value).
+        SetPhase::Instantiated => {
+            if input || matches!(initial, Some(Initial::Exact | Initial::Approx)) {
+                None
+            } else {
+                Some("it is calculated by the FMU (initial=\"calculated\")")
+            }
+        }
+        // Footnote 3: initial exact, or an input.
+        SetPhase::InitializationMode => {
+            if input || initial == Some(Initial::Exact) {
+                None
+            } else {
+                Some("it is not initial=\"exact\" and not an input")
+            }
+        }
+        // Footnote 6: inputs and tunable parameters.
+        SetPhase::StepComplete => match (variable.causality, variable.variability) {
+            (Causality::Input, _) => None,
+            (Causality::Parameter, Variability::Tunable) => None,
+            (Causality::Parameter, _) => Some(
+                "it is a fixed parameter: it can be set only before fmi2ExitInitializationMode \
+                 (inputs and tunable parameters can be set between steps)",
+            ),
+            _ => Some("only inputs and tunable parameters can be set between steps"),
+        },
+    }
+}
+
+impl Entry {
+    fn new(variable: Variable) -> Self {
+        let kind = match &variable.kind {
+            VariableType::Real(_) => Kind::Real,
+            VariableType::Integer { .. } => Kind::Integer,
+            VariableType::Boolean { .. } => Kind::Boolean,
+            VariableType::String { .. } => Kind::String,
+        };
+        let (real_min, real_max, saturating) = match &variable.kind {
+            VariableType::Real(a) => (
+                a.min.unwrap_or(f64::NEG_INFINITY),
+                a.max.unwrap_or(f64::INFINITY),
+                a.saturating,
+            ),
+            _ => (f64::NEG_INFINITY, f64::INFINITY, false),
+        };
+        let (integer_min, integer_max) = match &variable.kind {
+            VariableType::Integer { min, max, .. } => {
+                (min.unwrap_or(i32::MIN), max.unwrap_or(i32::MAX))
+            }
+            _ => (i32::MIN, i32::MAX),
+        };
+        let refusal = [
+            refusal(&variable, SetPhase::Instantiated),
+            refusal(&variable, SetPhase::InitializationMode),
+            refusal(&variable, SetPhase::StepComplete),
+        ];
+        Entry {
+            variable,
+            kind,
+            refusal,
+            real_min,
+            real_max,
+            saturating,
+            integer_min,
+            integer_max,
+        }
+    }
+
+    pub fn name(&self) -> &str {
+        &self.variable.name
+    }
+}
+
+/// The log categories: the standard ones first, then the model's (names as C strings for the
+/// logger).
+#[derive(Debug)]
+pub struct Categories {
+    pub names: Vec<&'static str>,
+    pub c_names: Vec<CString>,
+}
+
+impl Categories {
+    fn new(info: &ModelInfo) -> Self {
+        let mut names: Vec<&'static str> = Vec::new();
+        for &(name, _) in STANDARD_LOG_CATEGORIES.iter().chain(info.log_categories) {
+            if !names.contains(&name) {
+                names.push(name);
+            }
+        }
+        let c_names = names.iter().map(|n| to_c_string(n)).collect();
+        Categories { names, c_names }
+    }
+
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|&n| n == name)
+    }
+
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+}
+
+/// The layer's view of a model type.
+#[derive(Debug)]
+pub struct ModelTable {
+    pub info: ModelInfo,
+    pub guid: String,
+    pub entries: Vec<Entry>,
+    /// Position in `entries` by value reference ([`NO_VARIABLE`] for none).
+    index: Vec<u32>,
+    pub categories: Categories,
+}
+
+impl ModelTable {
+    /// Builds the table of a model's declaration; refuses duplicate or huge value
+    /// references.
+    pub fn build(info: ModelInfo, variables: Vec<Variable>) -> Result<ModelTable, String> {
+        let guid = fmu_model::interface_guid(&info, &variables);
+        let max_vr = variables.iter().map(|v| v.value_reference).max();
+        if let Some(max_vr) = max_vr.filter(|&m| m > MAX_VALUE_REFERENCE) {
+            return Err(format!(
+                "value reference {max_vr} is above {MAX_VALUE_REFERENCE}, the largest this \
+                 layer indexes"
+            ));
+        }
+        let mut index = vec![NO_VARIABLE; max_vr.map_or(0, |m| m as usize + 1)];
+        for (position, variable) in variables.iter().enumerate() {
+            let slot = &mut index[variable.value_reference as usize];
+            if *slot != NO_VARIABLE {
+                return Err(format!(
+                    "value reference {} is declared twice ({} and {})",
+                    variable.value_reference, variables[*slot as usize].name, variable.name
+                ));
+            }
+            *slot = u32::try_from(position).map_err(|_| "too many variables".to_string())?;
+        }
+        let categories = Categories::new(&info);
+        let entries = variables.into_iter().map(Entry::new).collect();
+        Ok(ModelTable {
+            info,
+            guid,
+            entries,
+            index,
+            categories,
+        })
+    }
+
+    /// The variable at value reference `vr`.
+    #[inline]
+    pub fn entry(&self, vr: ValueReference) -> Option<&Entry> {
+        let position = *self.index.get(vr as usize)?;
+        self.entries.get(position as usize)
+    }
+}
+
+type Registry = Mutex<HashMap<TypeId, &'static ModelTable>>;
+
+fn registry() -> &'static Registry {
+    static REGISTRY: OnceLock<Registry> = OnceLock::new();
+    REGISTRY.get_or_init(|| Mutex::new(HashMap::new()))
+}
+
+/// The table of model type `M`, built on first use (calls `M::info()` and `M::variables()`
+/// once per process). Tables live as long as the process (or the loaded library).
+pub fn table_of<M: FmuModel>() -> Result<&'static ModelTable, String> {
+    let key = TypeId::of::<M>();
+    let lookup = || {
+        registry()
+            .lock()
+            .unwrap_or_else(|poisoned| poisoned.into_inner())
+            .get(&key)
+            .copied()
+    };
+    if let Some(table) = lookup() {
+        return Ok(table);
+    }
+    // Built outside the lock: the model's code may panic, which must not poison the
+    // registry for other model types.
+    let built = ModelTable::build(M::info(), M::variables())?;
+    let mut map = registry()
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    Ok(*map.entry(key).or_insert_with(|| Box::leak(Box::new(built))))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn info() -> ModelInfo {
+        ModelInfo {
+            model_name: "T",
+            model_identifier: "T",
+            description: "",
+            author: "",
+            version: "",
+            copyright: "",
+            license: "",
+            default_experiment: fmu_model::DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                tolerance: None,
+                step_size: 0.1,
+            },
+            log_categories: &[("logModel", "the model's own")],
+            needs_resources: false,
+            resources: Vec::new(),
+            documentation: "",
+        }
+    }
+
+    fn variables() -> Vec<Variable> {
+        vec![
+            Variable::real(0, "u", "").input().start(0.0),
+            Variable::real(1, "k", "").parameter().start(1.0),
+            Variable::real(2, "g", "").tunable_parameter().start(1.0),
+            Variable::real(7, "y", "").output(),
+            Variable::integer(3, "n", "").output(),
+        ]
+    }
+
+    #[test]
+    fn index_by_value_reference() {
+        let table = ModelTable::build(info(), variables()).unwrap();
+        assert_eq!(table.entry(7).unwrap().name(), "y");
+        assert_eq!(table.entry(3).unwrap().kind, Kind::Integer);
+        assert!(table.entry(5).is_none());
+        assert!(table.entry(1000).is_none());
+    }
+
+    #[test]
+    fn duplicate_value_reference_is_refused() {
+        let mut vars = variables();
+        vars.push(Variable::real(7, "z", "").output());
+        let err = ModelTable::build(info(), vars).unwrap_err();
+        assert!(err.contains("declared twice"), "{err}");
+    }
+
+    #[test]
+    fn settable_per_phase() {
+        let table = ModelTable::build(info(), variables()).unwrap();
+        let refused = |vr, phase: SetPhase| table.entry(vr).unwrap().refusal[phase as usize];
+        for phase in [
+            SetPhase::Instantiated,
+            SetPhase::InitializationMode,
+            SetPhase::StepComplete,
+        ] {
+            assert!(refused(0, phase).is_none(), "input u in {phase:?}");
+            assert!(refused(2, phase).is_none(), "tunable g in {phase:?}");
+            assert!(refused(7, phase).is_some(), "output y in {phase:?}");
+        }
+        assert!(refused(1, SetPhase::Instantiated).is_none());
+        assert!(refused(1, SetPhase::InitializationMode).is_none());
+        assert!(
+            refused(1, SetPhase::StepComplete)
+                .unwrap()
+                .contains("fixed")
+        );
+    }
+
+    #[test]
+    fn categories_standard_first_then_model() {
+        let table = ModelTable::build(info(), variables()).unwrap();
+        assert_eq!(table.categories.names[0], STANDARD_LOG_CATEGORIES[0].0);
+        assert_eq!(
+            table.categories.index("logModel"),
+            Some(STANDARD_LOG_CATEGORIES.len())
+        );
+        assert_eq!(table.categories.index("nope"), None);
+    }
+}

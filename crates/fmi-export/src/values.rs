@@ -1,0 +1,443 @@
+//! fmi2Get*/fmi2Set* (spec 2.1.7) on slices, in safe Rust.
+//!
+//! A batch is checked whole before anything is applied: an unknown value reference, one of
+//! another type, a variable that may not be set in this state (spec 4.2.4, footnotes of the
+//! state table), a NaN or infinite Real, a value outside [min, max] (clamped with fmi2Warning
+//! for `saturating` Reals instead), a NULL or non-UTF-8 String: fmi2Error, a message naming
+//! the variable and the value, nothing applied, and the instance stays in its state. If the
+//! model itself refuses an entry, the entries before it are set back.
+//!
+//! The success path of fmi2GetReal/fmi2SetReal neither allocates nor formats.
+
+use std::ffi::CString;
+
+use fmi2::{fmi2Boolean, fmi2Error, fmi2OK, fmi2Status, fmi2String, fmi2Warning};
+use fmu_model::{FmuModel, ModelError, ModelResult, Severity, ValueReference};
+
+use crate::instance::Instance;
+use crate::logging::{LOG_CALLS, to_c_string};
+use crate::table::{Entry, Kind, SetPhase};
+
+/// A String argument of fmi2SetString, as read from its C pointer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StringArg<'a> {
+    Text(&'a str),
+    Null,
+    NotUtf8,
+}
+
+/// The entry of `vr` if it is a variable of `kind`, else the message.
+fn lookup<M: FmuModel>(
+    inst: &Instance<M>,
+    function: &str,
+    vr: ValueReference,
+    kind: Kind,
+) -> Result<&'static Entry, String> {
+    let table = inst.table;
+    match table.entry(vr) {
+        Some(entry) if entry.kind == kind => Ok(entry),
+        Some(entry) => Err(format!(
+            "{function}: value reference {vr} is the {} variable {:?}, not a {}",
+            entry.kind.name(),
+            entry.name(),
+            kind.name()
+        )),
+        None => Err(format!(
+            "{function}: value reference {vr} is not a variable of {}",
+            table.info.model_identifier
+        )),
+    }
+}
+
+/// A model's refusal of a value call: fmi2Error leaves the state as it is (the call is as if
+/// not made), fmi2Fatal moves to the fatal state.
+fn model_refused<M: FmuModel>(
+    inst: &mut Instance<M>,
+    function: &str,
+    e: &ModelError,
+) -> fmi2Status {
+    match e.severity {
+        Severity::Error => inst.refuse(&format!("{function}: {}", e.message)),
+        Severity::Fatal => inst.model_failed(function, e),
+    }
+}
+
+fn check_lengths<M: FmuModel>(
+    inst: &Instance<M>,
+    function: &str,
+    vrs: usize,
+    values: usize,
+) -> Result<(), fmi2Status> {
+    if vrs == values {
+        Ok(())
+    } else {
+        Err(inst.refuse(&format!(
+            "{function}: {vrs} value references but {values} values"
+        )))
+    }
+}
+
+/// Why `entry` may not be set to `value` in the instance's current state, if it may not.
+fn settable<M: FmuModel>(
+    inst: &Instance<M>,
+    function: &str,
+    entry: &Entry,
+    value: &dyn std::fmt::Display,
+) -> Result<(), String> {
+    let Some(phase) = SetPhase::of(inst.layer.state) else {
+        return Err(format!(
+            "{function}: no variable can be set in state {}",
+            inst.layer.state.name()
+        ));
+    };
+    match entry.refusal[phase as usize] {
+        None => Ok(()),
+        Some(reason) => Err(format!(
+            "{function}: cannot set {:?} (value reference {}) to {value} in state {}: {reason}",
+            entry.name(),
+            entry.variable.value_reference,
+            inst.layer.state.name()
+        )),
+    }
+}
+
+/// fmi2GetReal.
+pub fn get_real<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[ValueReference],
+    out: &mut [f64],
+) -> fmi2Status {
+    get_batch(
+        inst,
+        "fmi2GetReal",
+        Kind::Real,
+        vrs,
+        out,
+        |m, vr| m.get_real(vr),
+        |v| v,
+    )
+}
+
+/// fmi2GetInteger.
+pub fn get_integer<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[ValueReference],
+    out: &mut [i32],
+) -> fmi2Status {
+    get_batch(
+        inst,
+        "fmi2GetInteger",
+        Kind::Integer,
+        vrs,
+        out,
+        |m, vr| m.get_integer(vr),
+        |v| v,
+    )
+}
+
+/// fmi2GetBoolean: fmi2True or fmi2False.
+pub fn get_boolean<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[ValueReference],
+    out: &mut [fmi2Boolean],
+) -> fmi2Status {
+    get_batch(
+        inst,
+        "fmi2GetBoolean",
+        Kind::Boolean,
+        vrs,
+        out,
+        |m, vr| m.get_boolean(vr),
+        |v| {
+            if v {
+                fmi2::fmi2True as fmi2Boolean
+            } else {
+                fmi2::fmi2False as fmi2Boolean
+            }
+        },
+    )
+}
+
+fn get_batch<M: FmuModel, T, C: Copy>(
+    inst: &mut Instance<M>,
+    function: &str,
+    kind: Kind,
+    vrs: &[ValueReference],
+    out: &mut [C],
+    get: impl Fn(&M, ValueReference) -> ModelResult<T>,
+    convert: impl Fn(T) -> C,
+) -> fmi2Status {
+    if let Err(status) = check_lengths(inst, function, vrs.len(), out.len()) {
+        return status;
+    }
+    for &vr in vrs {
+        if let Err(message) = lookup(inst, function, vr, kind) {
+            return inst.refuse(&message);
+        }
+    }
+    for (slot, &vr) in out.iter_mut().zip(vrs) {
+        match get(&inst.model, vr) {
+            Ok(value) => *slot = convert(value),
+            Err(e) => return model_refused(inst, function, &e),
+        }
+    }
+    fmi2OK
+}
+
+/// fmi2GetString: the strings stay valid until the next fmi2GetString on this instance
+/// (spec 2.1.7); interior NULs are replaced.
+pub fn get_string<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[ValueReference],
+    out: &mut [fmi2String],
+) -> fmi2Status {
+    let function = "fmi2GetString";
+    if let Err(status) = check_lengths(inst, function, vrs.len(), out.len()) {
+        return status;
+    }
+    for &vr in vrs {
+        if let Err(message) = lookup(inst, function, vr, Kind::String) {
+            return inst.refuse(&message);
+        }
+    }
+    let mut strings: Vec<CString> = Vec::with_capacity(vrs.len());
+    for &vr in vrs {
+        match inst.model.get_string(vr) {
+            Ok(value) => strings.push(to_c_string(&value)),
+            Err(e) => return model_refused(inst, function, &e),
+        }
+    }
+    // The previous strings are released only now: the pointers handed out last time stay
+    // valid through this call.
+    inst.strings = strings;
+    for (slot, s) in out.iter_mut().zip(&inst.strings) {
+        *slot = s.as_ptr();
+    }
+    fmi2OK
+}
+
+/// fmi2SetReal: finite values only; outside [min, max] refused, or clamped with fmi2Warning
+/// for saturating variables.
+pub fn set_real<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[ValueReference],
+    values: &[f64],
+) -> fmi2Status {
+    let function = "fmi2SetReal";
+    if let Err(status) = check_lengths(inst, function, vrs.len(), values.len()) {
+        return status;
+    }
+    if inst.log.wants(LOG_CALLS) {
+        inst.log.info(
+            LOG_CALLS,
+            &format!("{function}(vr={vrs:?}, value={values:?})"),
+        );
+    }
+    let mut clamped_any = false;
+    for (&vr, &value) in vrs.iter().zip(values) {
+        let checked = lookup(inst, function, vr, Kind::Real).and_then(|entry| {
+            settable(inst, function, entry, &value)?;
+            if !value.is_finite() {
+                return Err(format!(
+                    "{function}: {:?} (value reference {vr}) = {value} is not a finite number",
+                    entry.name()
+                ));
+            }
+            let inside = value >= entry.real_min && value <= entry.real_max;
+            if !inside && !entry.saturating {
+                return Err(format!(
+                    "{function}: {:?} (value reference {vr}) = {value} is outside its range \
+                     [{}, {}]",
+                    entry.name(),
+                    entry.real_min,
+                    entry.real_max
+                ));
+            }
+            Ok(!inside)
+        });
+        match checked {
+            Ok(clamped) => clamped_any |= clamped,
+            Err(message) => return inst.refuse(&message),
+        }
+    }
+    let mut undo = std::mem::take(&mut inst.undo_real);
+    undo.clear();
+    let mut status = fmi2OK;
+    for (i, (&vr, &value)) in vrs.iter().zip(values).enumerate() {
+        let entry = inst.table.entry(vr).expect("checked above");
+        let applied = value.clamp(entry.real_min, entry.real_max);
+        undo.push(inst.model.get_real(vr).unwrap_or(f64::NAN));
+        if let Err(e) = inst.model.set_real(vr, applied) {
+            for (&undo_vr, &old) in vrs[..i].iter().zip(&undo).rev() {
+                if !old.is_nan() {
+                    let _ = inst.model.set_real(undo_vr, old);
+                }
+            }
+            inst.undo_real = undo;
+            return model_refused(inst, function, &e);
+        }
+    }
+    inst.undo_real = undo;
+    if clamped_any {
+        for (&vr, &value) in vrs.iter().zip(values) {
+            let entry = inst.table.entry(vr).expect("checked above");
+            if !(value >= entry.real_min && value <= entry.real_max) {
+                inst.log.warning(&format!(
+                    "{function}: {:?} (value reference {vr}) = {value} is outside its range \
+                     [{}, {}]: clamped to {} (saturating variable)",
+                    entry.name(),
+                    entry.real_min,
+                    entry.real_max,
+                    value.clamp(entry.real_min, entry.real_max)
+                ));
+            }
+        }
+        status = fmi2Warning;
+    }
+    status
+}
+
+/// fmi2SetInteger: values outside [min, max] refused.
+pub fn set_integer<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[ValueReference],
+    values: &[i32],
+) -> fmi2Status {
+    let function = "fmi2SetInteger";
+    if let Err(status) = check_lengths(inst, function, vrs.len(), values.len()) {
+        return status;
+    }
+    for (&vr, &value) in vrs.iter().zip(values) {
+        let checked = lookup(inst, function, vr, Kind::Integer).and_then(|entry| {
+            settable(inst, function, entry, &value)?;
+            if value < entry.integer_min || value > entry.integer_max {
+                return Err(format!(
+                    "{function}: {:?} (value reference {vr}) = {value} is outside its range \
+                     [{}, {}]",
+                    entry.name(),
+                    entry.integer_min,
+                    entry.integer_max
+                ));
+            }
+            Ok(())
+        });
+        if let Err(message) = checked {
+            return inst.refuse(&message);
+        }
+    }
+    apply_batch(
+        inst,
+        function,
+        vrs,
+        |i| values[i],
+        |m, vr| m.get_integer(vr),
+        |m, vr, v| m.set_integer(vr, v),
+    )
+}
+
+/// fmi2SetBoolean: any non-zero value is true (spec 2.1.2: fmi2True is 1, but C's truth is
+/// non-zero).
+pub fn set_boolean<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[ValueReference],
+    values: &[fmi2Boolean],
+) -> fmi2Status {
+    let function = "fmi2SetBoolean";
+    if let Err(status) = check_lengths(inst, function, vrs.len(), values.len()) {
+        return status;
+    }
+    for (&vr, &value) in vrs.iter().zip(values) {
+        let checked = lookup(inst, function, vr, Kind::Boolean)
+            .and_then(|entry| settable(inst, function, entry, &(value != 0)));
+        if let Err(message) = checked {
+            return inst.refuse(&message);
+        }
+    }
+    apply_batch(
+        inst,
+        function,
+        vrs,
+        |i| values[i] != 0,
+        |m, vr| m.get_boolean(vr),
+        |m, vr, v| m.set_boolean(vr, v),
+    )
+}
+
+/// fmi2SetString: NULL and non-UTF-8 refused.
+pub fn set_string<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[ValueReference],
+    values: &[StringArg<'_>],
+) -> fmi2Status {
+    let function = "fmi2SetString";
+    if let Err(status) = check_lengths(inst, function, vrs.len(), values.len()) {
+        return status;
+    }
+    for (i, (&vr, value)) in vrs.iter().zip(values).enumerate() {
+        let checked = lookup(inst, function, vr, Kind::String).and_then(|entry| {
+            let text = match value {
+                StringArg::Text(text) => *text,
+                StringArg::Null => {
+                    return Err(format!(
+                        "{function}: value[{i}] for {:?} (value reference {vr}) is a NULL pointer",
+                        entry.name()
+                    ));
+                }
+                StringArg::NotUtf8 => {
+                    return Err(format!(
+                        "{function}: value[{i}] for {:?} (value reference {vr}) is not UTF-8",
+                        entry.name()
+                    ));
+                }
+            };
+            settable(inst, function, entry, &format_args!("{text:?}"))
+        });
+        if let Err(message) = checked {
+            return inst.refuse(&message);
+        }
+    }
+    let text = |i: usize| match values[i] {
+        StringArg::Text(text) => text.to_string(),
+        StringArg::Null | StringArg::NotUtf8 => unreachable!("checked above"),
+    };
+    apply_batch(
+        inst,
+        function,
+        vrs,
+        text,
+        |m, vr| m.get_string(vr),
+        |m, vr, v: String| m.set_string(vr, &v),
+    )
+}
+
+/// Sets the checked values one by one; if the model refuses one, sets the earlier ones back.
+fn apply_batch<M: FmuModel, T: Clone>(
+    inst: &mut Instance<M>,
+    function: &str,
+    vrs: &[ValueReference],
+    value: impl Fn(usize) -> T,
+    get: impl Fn(&M, ValueReference) -> ModelResult<T>,
+    set: impl Fn(&mut M, ValueReference, T) -> ModelResult<()>,
+) -> fmi2Status {
+    let mut undo: Vec<Option<T>> = Vec::with_capacity(vrs.len());
+    for (i, &vr) in vrs.iter().enumerate() {
+        undo.push(get(&inst.model, vr).ok());
+        if let Err(e) = set(&mut inst.model, vr, value(i)) {
+            for (&undo_vr, old) in vrs[..i].iter().zip(undo).rev() {
+                if let Some(old) = old {
+                    let _ = set(&mut inst.model, undo_vr, old);
+                }
+            }
+            return model_refused(inst, function, &e);
+        }
+    }
+    fmi2OK
+}
+
+/// The status for a function the layer refuses by design (the FMU's capability flags say
+/// so): fmi2Error with the reason.
+pub fn unsupported<M: FmuModel>(inst: &Instance<M>, function: &str, reason: &str) -> fmi2Status {
+    inst.log
+        .error(&format!("{function}: not supported: {reason}"));
+    fmi2Error
+}

@@ -1,0 +1,116 @@
+//! The `.fmu` archive (spec 2.3, "FMU Distribution"): a zip file with
+//!
+//! ```text
+//! modelDescription.xml
+//! binaries/linux64/<modelIdentifier>.so
+//! documentation/_main.html      (the entry point the standard names)
+//! documentation/index.md        (the same text as Markdown)
+//! resources/...                 (ModelInfo::resources, when there are any)
+//! ```
+//!
+//! The archive is deterministic: entries sorted by path, every timestamp the zip epoch
+//! (1980-01-01 00:00), fixed permissions, so the same inputs give the same bytes.
+
+use std::collections::BTreeMap;
+use std::fs;
+use std::io::{Cursor, Write};
+use std::path::{Component, Path, PathBuf};
+
+use fmu_model::{ModelInfo, Variable};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+use crate::describe::model_description;
+use crate::documentation;
+use crate::error::ExportError;
+
+/// The platform folder of the shared library (spec 2.3): this project builds for 64-bit Linux.
+pub const PLATFORM: &str = "linux64";
+
+/// Permission bits of every entry (rw-r--r--).
+const ENTRY_MODE: u32 = 0o644;
+
+/// The entries of the archive, path to contents, before zipping.
+pub fn entries(
+    info: &ModelInfo,
+    variables: &[Variable],
+    library: &[u8],
+) -> Result<BTreeMap<String, Vec<u8>>, ExportError> {
+    let mut entries = BTreeMap::new();
+    entries.insert(
+        "modelDescription.xml".to_string(),
+        model_description(info, variables)?.into_bytes(),
+    );
+    entries.insert(
+        format!("binaries/{PLATFORM}/{}.so", info.model_identifier),
+        library.to_vec(),
+    );
+    entries.insert(
+        "documentation/_main.html".to_string(),
+        documentation::html(info, variables).into_bytes(),
+    );
+    entries.insert(
+        "documentation/index.md".to_string(),
+        documentation::markdown(info, variables).into_bytes(),
+    );
+    for (path, contents) in &info.resources {
+        check_resource_path(path)?;
+        let name = format!("resources/{path}");
+        if entries.insert(name.clone(), contents.clone()).is_some() {
+            return Err(ExportError::declaration(format!(
+                "resource {path} is listed twice"
+            )));
+        }
+    }
+    Ok(entries)
+}
+
+/// A resource path must stay inside `resources/`: relative, `/`-separated, no `..`.
+fn check_resource_path(path: &str) -> Result<(), ExportError> {
+    let inside = !path.is_empty()
+        && !path.contains('\\')
+        && Path::new(path)
+            .components()
+            .all(|c| matches!(c, Component::Normal(_)));
+    if inside {
+        Ok(())
+    } else {
+        Err(ExportError::declaration(format!(
+            "resource path \"{path}\" must be relative, with / separators and no .. (spec 2.3)"
+        )))
+    }
+}
+
+/// The zip bytes of `entries`, in path order, with fixed metadata.
+pub fn zip_bytes(entries: &BTreeMap<String, Vec<u8>>) -> Result<Vec<u8>, ExportError> {
+    let options = SimpleFileOptions::default()
+        .compression_method(CompressionMethod::Deflated)
+        .last_modified_time(DateTime::DEFAULT)
+        .unix_permissions(ENTRY_MODE);
+    let mut writer = ZipWriter::new(Cursor::new(Vec::new()));
+    for (name, contents) in entries {
+        writer.start_file(name.as_str(), options)?;
+        writer
+            .write_all(contents)
+            .map_err(|e| ExportError::io(name, e))?;
+    }
+    Ok(writer.finish()?.into_inner())
+}
+
+/// Reads the cdylib at `library` and writes `<out_dir>/<modelIdentifier>.fmu`.
+pub fn write_fmu(
+    info: &ModelInfo,
+    variables: &[Variable],
+    library: &Path,
+    out_dir: &Path,
+) -> Result<PathBuf, ExportError> {
+    let binary = fs::read(library).map_err(|e| ExportError::io(library, e))?;
+    let bytes = zip_bytes(&entries(info, variables, &binary)?)?;
+    fs::create_dir_all(out_dir).map_err(|e| ExportError::io(out_dir, e))?;
+    let path = out_dir.join(format!("{}.fmu", info.model_identifier));
+    // Write beside and rename, so that a reader never sees half an archive.
+    let partial = out_dir.join(format!(".{}.fmu.partial", info.model_identifier));
+    fs::write(&partial, bytes).map_err(|e| ExportError::io(&partial, e))?;
+    fs::rename(&partial, &path).map_err(|e| ExportError::io(&path, e))?;
+    Ok(path)
+}

@@ -1,0 +1,3 @@
+fn main() {
+    fmu_exporter::cli::main::<first_order_fmu::FirstOrder>()
+}

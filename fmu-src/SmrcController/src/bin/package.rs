@@ -1,0 +1,3 @@
+fn main() {
+    fmu_exporter::cli::main::<smrc_controller_fmu::SmrcController>()
+}

@@ -1,0 +1,248 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="SmrcController" guid="{4f3e85ed-5d9e-5012-a25f-a971e4518906}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="SmrcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="AngularVelocity">
+      <Real quantity="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m"/>
+    </SimpleType>
+    <SimpleType name="Velocity">
+      <Real quantity="Velocity" unit="m/s"/>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Progress and events of the model (initialization, sample instants)"/>
+    <Category name="logStatusWarning" description="Why a call returned fmi2Warning (clamped inputs, slow sampling)"/>
+    <Category name="logStatusError" description="Why a call returned fmi2Error (bad arguments or values, wrong state)"/>
+    <Category name="logStatusFatal" description="Why a call returned fmi2Fatal (a bug in the model: a caught panic)"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.1"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="0" description="Measured north position, NED" causality="input" variability="continuous">
+      <Real declaredType="Length" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" description="Measured east position, NED" causality="input" variability="continuous">
+      <Real declaredType="Length" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="2" description="Measured depth (down), NED" causality="input" variability="continuous">
+      <Real declaredType="Length" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="3" description="Measured roll" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="4" description="Measured pitch" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="5" description="Measured yaw (heading)" causality="input" variability="continuous">
+      <Real declaredType="Angle" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u" valueReference="6" description="Measured surge velocity, body frame" causality="input" variability="continuous">
+      <Real declaredType="Velocity" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v" valueReference="7" description="Measured sway velocity, body frame" causality="input" variability="continuous">
+      <Real declaredType="Velocity" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w" valueReference="8" description="Measured heave velocity, body frame" causality="input" variability="continuous">
+      <Real declaredType="Velocity" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p" valueReference="9" description="Measured roll rate, body frame" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q" valueReference="10" description="Measured pitch rate, body frame" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r" valueReference="11" description="Measured yaw rate, body frame" causality="input" variability="continuous">
+      <Real declaredType="AngularVelocity" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_cmd[1]" valueReference="100" description="Command of thruster 1, fraction of full thrust, in [-1, 1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_cmd[2]" valueReference="101" description="Command of thruster 2, fraction of full thrust, in [-1, 1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_cmd[3]" valueReference="102" description="Command of thruster 3, fraction of full thrust, in [-1, 1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_cmd[4]" valueReference="103" description="Command of thruster 4, fraction of full thrust, in [-1, 1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_cmd[5]" valueReference="104" description="Command of thruster 5, fraction of full thrust, in [-1, 1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thruster_cmd[6]" valueReference="105" description="Command of thruster 6, fraction of full thrust, in [-1, 1]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="lambda" valueReference="106" description="Path parameter lambda (arc length reached by the reference)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="lambda_dot" valueReference="107" description="Reference speed after conditioning" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_ref" valueReference="108" description="Reference north position p_d(lambda)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_ref" valueReference="109" description="Reference east position p_d(lambda)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_ref" valueReference="110" description="Reference depth p_d(lambda)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi_ref" valueReference="111" description="Reference heading psi_d(lambda)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracking_error" valueReference="112" description="||p_d(lambda) - p|| at the last sample" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma" valueReference="113" description="The active constraint function sigma (&gt;= 0: constraints hold)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="path_length" valueReference="117" description="Length L of the path" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="smrc_active" valueReference="114" description="True while the switching signal w is non-zero" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="path_complete" valueReference="115" description="The reference reached the end and the vehicle is within e_max of it (latched)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_saturated" valueReference="116" description="Some thruster's demand exceeded full thrust at the last sample" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="path" valueReference="200" description="The path: a name (benchmark, square, zigzag, lawnmower, dive), inline waypoints 'x y z; x y z; radius=0.3', or file:&lt;name&gt; in resources/ (grammar in the documentation)" causality="parameter" variability="fixed" initial="exact">
+      <String start="benchmark"/>
+    </ScalarVariable>
+    <ScalarVariable name="smrc_enabled" valueReference="203" description="SMRC on; off gives the fixed-speed baseline (w = 0)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_margin_enabled" valueReference="214" description="Include sigma_u (thrust margin) in sigma" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_nominal" valueReference="201" description="speed_nominal: the path speed where no constraint is active" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="e_max" valueReference="202" description="e_max: bound of the position tracking error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="filter_bandwidth" valueReference="204" description="gamma: bandwidth of the first-order filter on lambda_dot" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="switch_amplitude" valueReference="205" description="W: amplitude of the switching signal w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma_lead_time" valueReference="206" description="k_sigma: lead time in sigma_e = e_max - ||e|| - k_sigma d||e||/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="sample_period" valueReference="207" description="T_s: the controller's sample period (the vehicle's 10 Hz loop)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_horizontal" valueReference="208" description="PD position gain, surge and sway" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="240.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_horizontal" valueReference="209" description="PD velocity gain, surge and sway" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="120.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_vertical" valueReference="210" description="PD position gain, heave" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="240.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_vertical" valueReference="211" description="PD velocity gain, heave" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="120.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp_yaw" valueReference="212" description="PD heading gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="4.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kd_yaw" valueReference="213" description="PD heading-rate gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="thrust_margin" valueReference="215" description="u_margin: sigma_u = u_margin - max_i |u_i| (used when thrust_margin_enabled)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="dead_zone_compensation" valueReference="216" description="Width of the plant dead zone the allocation compensates (0: off)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.05"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,241 @@
+#!/usr/bin/env python3
+"""Packages the closed loop (CiscreaAuv plant + SmrcController) as an SSP 1.0 archive.
+
+    python scripts/make_ssp.py [--dist dist] [--out dist/CiscreaAuvClosedLoop.ssp]
+
+The archive (SSP 1.0, Modelica Association, "System Structure and Parameterization"):
+
+    SystemStructure.ssd                 the system: two components, typed connectors with
+                                        units, the 18 connections, the DefaultExperiment
+    resources/CiscreaAuv.fmu            the plant, as built in dist/
+    resources/SmrcController.fmu        the controller, as built in dist/
+    resources/benchmark_mission.ssv     the controller's parameter values of the benchmark
+                                        mission (an SSV parameter set, bound to `controller`)
+
+Everything is read from the FMUs' own modelDescription.xml (names, types, units, start
+values), so the SSD cannot drift from the FMUs. Needs lxml (requirements-test.txt).
+See docs/interop.md for how to run it (fmpy, libcosim, OMSimulator).
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+import zipfile
+
+from lxml import etree
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+SSD_NS = "http://ssp-standard.org/SSP1/SystemStructureDescription"
+SSC_NS = "http://ssp-standard.org/SSP1/SystemStructureCommon"
+SSV_NS = "http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+NSMAP_SSD = {"ssd": SSD_NS, "ssc": SSC_NS}
+NSMAP_SSV = {"ssv": SSV_NS, "ssc": SSC_NS}
+SSP_VERSION = "1.0"
+FMU_TYPE = "application/x-fmu-sharedlibrary"
+
+SYSTEM_NAME = "CiscreaAuvClosedLoop"
+PARAMETER_SET = "benchmark_mission"
+PARAMETER_SET_PATH = f"resources/{PARAMETER_SET}.ssv"
+
+# (instance name, modelIdentifier): the instance names `cosim run` and the OSP files use.
+PLANT = ("plant", "CiscreaAuv")
+CONTROLLER = ("controller", "SmrcController")
+
+MEASUREMENTS = ["x", "y", "z", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r"]
+COMMANDS = [f"thruster_cmd[{i}]" for i in range(1, 7)]
+# Outputs exposed as connectors besides the connected ones (for results and plots).
+PLANT_EXTRA_OUTPUTS = [f"thrust[{i}]" for i in range(1, 7)]
+CONTROLLER_EXTRA_OUTPUTS = ["lambda", "lambda_dot", "tracking_error", "path_complete"]
+# The benchmark mission (docs/smrc.md): values are the controller's start values.
+MISSION_PARAMETERS = [
+    "path",
+    "smrc_enabled",
+    "speed_nominal",
+    "e_max",
+    "sample_period",
+    "thrust_margin_enabled",
+]
+
+# SI base-unit exponents, in the order SSP's ssc:BaseUnit and FMI's BaseUnit share.
+BASE_UNIT_ATTRIBUTES = ("kg", "m", "s", "A", "K", "mol", "cd", "rad", "factor", "offset")
+
+
+def ssd(tag: str) -> str:
+    return f"{{{SSD_NS}}}{tag}"
+
+
+def ssc(tag: str) -> str:
+    return f"{{{SSC_NS}}}{tag}"
+
+
+def ssv(tag: str) -> str:
+    return f"{{{SSV_NS}}}{tag}"
+
+
+class Fmu:
+    """An FMU's name, variables (type, causality, unit, start) and unit definitions."""
+
+    def __init__(self, path: pathlib.Path):
+        self.path = path
+        with zipfile.ZipFile(path) as archive:
+            root = etree.fromstring(archive.read("modelDescription.xml"))
+        self.model_name = root.get("modelName")
+        declared = {t.get("name"): t[0].get("unit") for t in root.iter("SimpleType")}
+        self.units = {
+            u.get("name"): dict(u.find("BaseUnit").attrib) for u in root.iter("Unit")
+        }
+        self.variables = {}
+        for sv in root.iter("ScalarVariable"):
+            typed = sv[0]
+            self.variables[sv.get("name")] = {
+                "type": typed.tag,
+                "causality": sv.get("causality", "local"),
+                "unit": typed.get("unit") or declared.get(typed.get("declaredType")),
+                "start": typed.get("start"),
+            }
+        experiment = root.find("DefaultExperiment")
+        self.experiment = dict(experiment.attrib) if experiment is not None else {}
+
+    def variable(self, name: str, causality: str) -> dict:
+        v = self.variables.get(name)
+        if v is None or v["causality"] != causality:
+            sys.exit(f"make_ssp: {self.model_name}.{name} is not an {causality}")
+        return v
+
+
+def connector(parent, name: str, kind: str, variable: dict) -> None:
+    node = etree.SubElement(parent, ssd("Connector"), name=name, kind=kind)
+    typed = etree.SubElement(node, ssc(variable["type"]))
+    if variable["type"] == "Real" and variable["unit"]:
+        typed.set("unit", variable["unit"])
+
+
+def component(elements, instance: str, fmu: Fmu, inputs, outputs, bound: bool) -> None:
+    node = etree.SubElement(
+        elements,
+        ssd("Component"),
+        name=instance,
+        type=FMU_TYPE,
+        source=f"resources/{fmu.path.name}",
+    )
+    connectors = etree.SubElement(node, ssd("Connectors"))
+    for name in inputs:
+        connector(connectors, name, "input", fmu.variable(name, "input"))
+    for name in outputs:
+        connector(connectors, name, "output", fmu.variable(name, "output"))
+    if bound:
+        bindings = etree.SubElement(node, ssd("ParameterBindings"))
+        etree.SubElement(bindings, ssd("ParameterBinding"), source=PARAMETER_SET_PATH)
+
+
+def units(parent, fmus, used: set[str]) -> None:
+    container = etree.SubElement(parent, ssd("Units"))
+    definitions = {}
+    for fmu in fmus:
+        definitions.update(fmu.units)
+    for name in sorted(used):
+        unit = etree.SubElement(container, ssc("Unit"), name=name)
+        base = {k: v for k, v in definitions[name].items() if k in BASE_UNIT_ATTRIBUTES}
+        etree.SubElement(unit, ssc("BaseUnit"), base)
+
+
+def system_structure(plant: Fmu, controller: Fmu) -> bytes:
+    root = etree.Element(
+        ssd("SystemStructureDescription"),
+        nsmap=NSMAP_SSD,
+        version=SSP_VERSION,
+        name=SYSTEM_NAME,
+        description="The Ciscrea AUV plant and its SMRC path-following controller in "
+        "closed loop: the benchmark mission (generated by scripts/make_ssp.py)",
+    )
+    system = etree.SubElement(root, ssd("System"), name=SYSTEM_NAME)
+    elements = etree.SubElement(system, ssd("Elements"))
+    component(
+        elements, CONTROLLER[0], controller, MEASUREMENTS, COMMANDS + CONTROLLER_EXTRA_OUTPUTS,
+        bound=True,
+    )
+    component(elements, PLANT[0], plant, COMMANDS, MEASUREMENTS + PLANT_EXTRA_OUTPUTS, False)
+    connections = etree.SubElement(system, ssd("Connections"))
+    links = [(PLANT[0], CONTROLLER[0], n) for n in MEASUREMENTS]
+    links += [(CONTROLLER[0], PLANT[0], n) for n in COMMANDS]
+    for start, end, name in links:
+        etree.SubElement(
+            connections,
+            ssd("Connection"),
+            startElement=start,
+            startConnector=name,
+            endElement=end,
+            endConnector=name,
+        )
+    used = {
+        fmu.variables[n]["unit"]
+        for fmu, names in (
+            (plant, MEASUREMENTS + COMMANDS + PLANT_EXTRA_OUTPUTS),
+            (controller, MEASUREMENTS + COMMANDS + CONTROLLER_EXTRA_OUTPUTS),
+        )
+        for n in names
+        if fmu.variables[n]["unit"]
+    }
+    units(root, (plant, controller), used)
+    etree.SubElement(
+        root,
+        ssd("DefaultExperiment"),
+        startTime=plant.experiment.get("startTime", "0.0"),
+        stopTime=plant.experiment["stopTime"],
+    )
+    return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+
+
+def parameter_set(controller: Fmu) -> bytes:
+    root = etree.Element(
+        ssv("ParameterSet"), nsmap=NSMAP_SSV, version=SSP_VERSION, name=PARAMETER_SET
+    )
+    parameters = etree.SubElement(root, ssv("Parameters"))
+    for name in MISSION_PARAMETERS:
+        v = controller.variable(name, "parameter")
+        parameter = etree.SubElement(parameters, ssv("Parameter"), name=name)
+        typed = etree.SubElement(parameter, ssv(v["type"]), value=v["start"])
+        if v["type"] == "Real" and v["unit"]:
+            typed.set("unit", v["unit"])
+    used = {
+        controller.variables[n]["unit"]
+        for n in MISSION_PARAMETERS
+        if controller.variables[n]["type"] == "Real" and controller.variables[n]["unit"]
+    }
+    container = etree.SubElement(root, ssv("Units"))
+    for name in sorted(used):
+        unit = etree.SubElement(container, ssc("Unit"), name=name)
+        base = {
+            k: v for k, v in controller.units[name].items() if k in BASE_UNIT_ATTRIBUTES
+        }
+        etree.SubElement(unit, ssc("BaseUnit"), base)
+    return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
+
+
+def make_ssp(dist: pathlib.Path, out: pathlib.Path) -> pathlib.Path:
+    plant = Fmu(dist / f"{PLANT[1]}.fmu")
+    controller = Fmu(dist / f"{CONTROLLER[1]}.fmu")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+        archive.writestr("SystemStructure.ssd", system_structure(plant, controller))
+        archive.writestr(PARAMETER_SET_PATH, parameter_set(controller))
+        for fmu in (plant, controller):
+            archive.write(fmu.path, f"resources/{fmu.path.name}")
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--dist", type=pathlib.Path, default=ROOT / "dist")
+    parser.add_argument("--out", type=pathlib.Path, default=None)
+    args = parser.parse_args()
+    out = args.out or args.dist / f"{SYSTEM_NAME}.ssp"
+    print(f"wrote {make_ssp(args.dist, out)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,149 @@
+//! `cosim check`'s conformance check on the real FMUs of dist/: our SmrcController drives
+//! CiscreaAuv; a copy of it whose modelDescription.xml lacks one input does not; a copy with
+//! a GUID that its binary does not know fails instantiation; FirstOrder lacks everything.
+
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+use cosim_master::conformance::{self, Outcome};
+
+fn dist(name: &str) -> PathBuf {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("dist")
+        .join(name);
+    assert!(
+        path.is_file(),
+        "{} is missing: build the FMUs first (scripts/dist)",
+        path.display()
+    );
+    path
+}
+
+/// A copy of the FMU `source` with its modelDescription.xml edited by `edit`.
+fn repackaged(source: &Path, file_name: &str, edit: impl Fn(&str) -> String) -> PathBuf {
+    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(file_name);
+    let mut input = zip::ZipArchive::new(std::fs::File::open(source).unwrap()).unwrap();
+    let mut output = zip::ZipWriter::new(std::fs::File::create(&out).unwrap());
+    for index in 0..input.len() {
+        let mut entry = input.by_index(index).unwrap();
+        let name = entry.name().unwrap().to_string();
+        if entry.is_dir() {
+            continue;
+        }
+        let mut bytes = Vec::new();
+        entry.read_to_end(&mut bytes).unwrap();
+        if name == "modelDescription.xml" {
+            bytes = edit(std::str::from_utf8(&bytes).unwrap()).into_bytes();
+        }
+        output
+            .start_file(
+                name,
+                zip::write::SimpleFileOptions::default()
+                    .compression_method(zip::CompressionMethod::Stored),
+            )
+            .unwrap();
+        output.write_all(&bytes).unwrap();
+    }
+    output.finish().unwrap();
+    out
+}
+
+/// The XML without the ScalarVariable element named `name`.
+fn without_variable(xml: &str, name: &str) -> String {
+    let start = xml
+        .find(&format!("<ScalarVariable name=\"{name}\""))
+        .unwrap_or_else(|| panic!("the XML declares {name}"));
+    let end = start + xml[start..].find("</ScalarVariable>").unwrap() + "</ScalarVariable>".len();
+    format!("{}{}", &xml[..start], &xml[end..])
+}
+
+#[test]
+fn our_controller_conforms() {
+    let report = conformance::check(&dist("SmrcController.fmu"), Some(&dist("CiscreaAuv.fmu")));
+    assert!(report.conforms(), "{report}");
+    assert!(report.to_string().ends_with("Verdict: CONFORMS"));
+    let closed_loop = report
+        .findings
+        .iter()
+        .find(|f| f.check.starts_with("closed loop"))
+        .unwrap();
+    assert!(matches!(closed_loop.outcome, Outcome::Pass(_)), "{report}");
+}
+
+#[test]
+fn a_controller_without_the_input_psi_does_not_conform() {
+    let fmu = repackaged(
+        &dist("SmrcController.fmu"),
+        "SmrcController-no-psi.fmu",
+        |xml| without_variable(xml, "psi"),
+    );
+    let report = conformance::check(&fmu, Some(&dist("CiscreaAuv.fmu")));
+    assert!(!report.conforms());
+    assert_eq!(
+        report.reasons(),
+        ["input psi: missing (the contract needs a Real input psi)"],
+        "{report}"
+    );
+    assert!(
+        report
+            .to_string()
+            .contains("Verdict: DOES NOT CONFORM (1 reasons)")
+    );
+}
+
+#[test]
+fn a_controller_with_a_unit_other_than_the_plant_s_does_not_conform() {
+    let fmu = repackaged(
+        &dist("SmrcController.fmu"),
+        "SmrcController-deg.fmu",
+        |xml| {
+            // The variable's own unit overrides its declaredType's (FMI 2.0 spec 2.2.7).
+            let start = xml.find("<ScalarVariable name=\"psi\"").unwrap();
+            let real = start + xml[start..].find("<Real").unwrap() + "<Real".len();
+            format!("{} unit=\"deg\"{}", &xml[..real], &xml[real..])
+        },
+    );
+    let report = conformance::check(&fmu, Some(&dist("CiscreaAuv.fmu")));
+    assert_eq!(
+        report.reasons(),
+        ["input psi: unit deg, the plant's is rad"],
+        "{report}"
+    );
+}
+
+#[test]
+fn a_controller_whose_guid_its_binary_does_not_know_fails_initialization() {
+    let fmu = repackaged(
+        &dist("SmrcController.fmu"),
+        "SmrcController-guid.fmu",
+        |xml| {
+            let start = xml.find("guid=\"{").unwrap() + "guid=\"{".len();
+            format!("{}00000000{}", &xml[..start], &xml[start + 8..])
+        },
+    );
+    let report = conformance::check(&fmu, Some(&dist("CiscreaAuv.fmu")));
+    assert!(!report.conforms());
+    let reasons = report.reasons();
+    assert!(
+        reasons
+            .iter()
+            .any(|r| r.starts_with("initialization: controller: fmi2Instantiate")),
+        "{report}"
+    );
+}
+
+#[test]
+fn first_order_lacks_every_contract_variable() {
+    let report = conformance::check(&dist("FirstOrder.fmu"), Some(&dist("CiscreaAuv.fmu")));
+    assert!(!report.conforms());
+    let reasons = report.reasons();
+    // FirstOrder has a Real input u (no unit: a warning) and an output y.
+    assert_eq!(reasons.len(), 17, "{report}");
+    assert!(reasons.contains(&"input y: has causality Output, must be input".to_string()));
+    assert!(
+        reasons.contains(
+            &"output thruster_cmd[1]: missing (the contract needs a Real output thruster_cmd[1])"
+                .to_string()
+        )
+    );
+}

@@ -28,6 +28,8 @@ const COMMANDS: [f64; 6] = [0.8, 0.3, -0.2, 0.6, 0.5, 0.4];
 const CURRENT_NED_M_S: [f64; 3] = [0.15, -0.1, 0.0];
 /// The FMU ratio's target (the table).
 const FMU_OVERHEAD_TARGET: f64 = 1.2;
+/// Weight of the feedback that chains one evaluation to the next (see `derivative`), 1.
+const CHAIN_FEEDBACK: f64 = 1e-30;
 /// The derivative's target, ns.
 const DERIVATIVE_TARGET_NS: f64 = 200.0;
 
@@ -100,25 +102,30 @@ fn derivative() {
         current_ned: *vehicle.current_ned(),
     };
     let plant = vehicle.plant().clone();
-    let state = *vehicle.state();
+    let mut state = *vehicle.state();
     let matrix = plant.mass_matrix();
-    let vector = Vector6::new(0.3, -0.2, 0.1, 0.05, -0.04, 0.2);
+    let mut vector = Vector6::new(0.3, -0.2, 0.1, 0.05, -0.04, 0.2);
+    // Each evaluation depends on the previous one (as RK4's stages do), so that the figure is
+    // the latency of one evaluation, not the throughput of independent ones overlapped by the
+    // CPU. The feedback is negligible (1e-30 of a rate) but not removable by the compiler.
     let comparison = interleaved(
         ROUNDS,
         || {
-            black_box(plant.derivative(black_box(&state), black_box(&inputs)));
+            let rate = plant.derivative(black_box(&state), black_box(&inputs));
+            state.thrust_n[0] += CHAIN_FEEDBACK * rate.nu_dot[0];
         },
         || {
             let m: &Matrix6<f64> = black_box(&matrix);
-            black_box(m * black_box(&vector));
+            let product = m * black_box(&vector);
+            vector[0] += CHAIN_FEEDBACK * product[0];
         },
     );
     Figure {
         key: "derivative",
-        subject: "Plant::derivative, one evaluation".to_string(),
+        subject: "Plant::derivative, one evaluation (chained: latency)".to_string(),
         subject_value: comparison.subject_ns,
         subject_unit: "ns",
-        baseline: "one nalgebra 6x6 matrix-vector product".to_string(),
+        baseline: "one nalgebra 6x6 matrix-vector product (chained likewise)".to_string(),
         baseline_value: comparison.baseline_ns,
         baseline_unit: "ns",
         figure: comparison.subject_ns,

@@ -2,6 +2,7 @@
 """Packages the closed loop (CiscreaAuv plant + SmrcController) as an SSP 1.0 archive.
 
     python scripts/make_ssp.py [--dist dist] [--out dist/CiscreaAuvClosedLoop.ssp]
+                               [--param speed_nominal=0.5 ...]
 
 The archive (SSP 1.0, Modelica Association, "System Structure and Parameterization"):
 
@@ -189,7 +190,7 @@ def system_structure(plant: Fmu, controller: Fmu) -> bytes:
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
 
 
-def parameter_set(controller: Fmu) -> bytes:
+def parameter_set(controller: Fmu, overrides: dict[str, str]) -> bytes:
     root = etree.Element(
         ssv("ParameterSet"), nsmap=NSMAP_SSV, version=SSP_VERSION, name=PARAMETER_SET
     )
@@ -197,7 +198,8 @@ def parameter_set(controller: Fmu) -> bytes:
     for name in MISSION_PARAMETERS:
         v = controller.variable(name, "parameter")
         parameter = etree.SubElement(parameters, ssv("Parameter"), name=name)
-        typed = etree.SubElement(parameter, ssv(v["type"]), value=v["start"])
+        value = overrides.get(name, v["start"])
+        typed = etree.SubElement(parameter, ssv(v["type"]), value=value)
         if v["type"] == "Real" and v["unit"]:
             typed.set("unit", v["unit"])
     used = {
@@ -215,13 +217,21 @@ def parameter_set(controller: Fmu) -> bytes:
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
 
 
-def make_ssp(dist: pathlib.Path, out: pathlib.Path) -> pathlib.Path:
+def make_ssp(
+    dist: pathlib.Path, out: pathlib.Path, overrides: dict[str, str] | None = None
+) -> pathlib.Path:
+    """Writes the archive `out` from the FMUs in `dist`; `overrides` replace mission
+    parameter values ({name: text as in SSV, e.g. "0.5", "true"})."""
+    overrides = overrides or {}
+    unknown = set(overrides) - set(MISSION_PARAMETERS)
+    if unknown:
+        sys.exit(f"make_ssp: not a mission parameter: {', '.join(sorted(unknown))}")
     plant = Fmu(dist / f"{PLANT[1]}.fmu")
     controller = Fmu(dist / f"{CONTROLLER[1]}.fmu")
     out.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as archive:
         archive.writestr("SystemStructure.ssd", system_structure(plant, controller))
-        archive.writestr(PARAMETER_SET_PATH, parameter_set(controller))
+        archive.writestr(PARAMETER_SET_PATH, parameter_set(controller, overrides))
         for fmu in (plant, controller):
             archive.write(fmu.path, f"resources/{fmu.path.name}")
     return out
@@ -231,9 +241,13 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--dist", type=pathlib.Path, default=ROOT / "dist")
     parser.add_argument("--out", type=pathlib.Path, default=None)
+    parser.add_argument(
+        "--param", action="append", default=[], help="NAME=VALUE: a mission parameter"
+    )
     args = parser.parse_args()
     out = args.out or args.dist / f"{SYSTEM_NAME}.ssp"
-    print(f"wrote {make_ssp(args.dist, out)}")
+    overrides = dict(p.split("=", 1) for p in args.param)
+    print(f"wrote {make_ssp(args.dist, out, overrides)}")
     return 0
 
 

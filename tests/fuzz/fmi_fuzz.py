@@ -58,7 +58,7 @@ import fmi_ctypes as F  # noqa: E402
 
 DEFAULT_SEQUENCES = 1000
 DEFAULT_BATCH = 250  # sequences per child process
-DEFAULT_TIMEOUT_S = 20.0  # a sequence running longer than this is a hang
+DEFAULT_TIMEOUT_S = 10.0  # a sequence running longer than this is a hang (normal: < 0.1 s)
 MAX_CALLS = 60  # calls per sequence (uniform 1..MAX_CALLS), cleanup not counted
 MAX_INSTANCES = 4  # live instances per sequence
 MAX_ARRAY = 5  # elements of a value array
@@ -68,6 +68,10 @@ KEPT_DETAILS = 20  # findings of each kind kept with full details
 # so the layer must refuse it before touching the pointer. (A length between the real buffer
 # size and that bound would be the caller's undefined behaviour; it is not tried.)
 IMPOSSIBLE_LENGTHS = (1 << 63, (1 << 64) - 1)
+
+# Huge communication steps, s. 1e3 s is 10^5 internal steps of the plant (tens of ms); 1e9 s
+# and 1e300 s have no bounded answer unless the FMU refuses them.
+HUGE_STEPS_S = (1e3, 1e4, 1e9, 1e300)
 
 # Strings with odd content (instance names, string values, resource locations).
 ODD_STRINGS = (
@@ -207,9 +211,11 @@ PHASE_AFTER_OK = {
 class Context:
     """What a worker process sets up once: the FMU, a foreign FMU, reference states."""
 
-    def __init__(self, info: F.FmuInfo, other: F.FmuInfo | None, seed: int):
+    def __init__(self, info: F.FmuInfo, other: F.FmuInfo | None, seed: int,
+                 max_step_s: float = INF):
         self.info = info
         self.seed = seed
+        self.max_step_s = max_step_s
         self.lib = F.Library(info.library)
         self.sink = LogSink()
         self.calloc = F.libc_function("calloc")
@@ -810,7 +816,9 @@ class Sequence:
         elif r < 0.78:
             h = rng.choice([1e-300, 5e-324, 1e-12])
         elif r < 0.81:
-            h = rng.choice([1e3, 1e6, 1e9, 1e300])  # huge
+            h = rng.choice(HUGE_STEPS_S)
+            if h > self.ctx.max_step_s:
+                h = self.ctx.max_step_s
         else:
             h = rng.choice([0.0, -0.0, -h0, -1e300, NAN, INF, -INF])
         t = self.fmu_time(inst) if (inst is not None and (self.good or rng.random() < 0.8)) else None
@@ -955,7 +963,7 @@ def worker(args) -> int:
     info = F.unpack_existing(pathlib.Path(args.unzip_dir), pathlib.Path(args.fmu))
     other = (F.unpack_existing(pathlib.Path(args.other_unzip_dir), pathlib.Path(args.other_fmu))
              if args.other_fmu else None)
-    ctx = Context(info, other, args.seed)
+    ctx = Context(info, other, args.seed, args.max_step_size)
     out = sys.stdout
     for index in range(args.start, args.start + args.count):
         out.write(json.dumps({"start": index}) + "\n")
@@ -1053,15 +1061,20 @@ class Summary:
 
 
 def run_batch(script: pathlib.Path, fmu, other, seed: int, start: int, count: int,
-              timeout_s: float, summary: Summary) -> int:
+              timeout_s: float, max_step_s: float, summary: Summary) -> int:
     """Runs sequences [start, start+count) in one child; returns the next index to run."""
     cmd = [sys.executable, str(script), "--worker", "--seed", str(seed),
+           "--max-step-size", repr(max_step_s),
            "--start", str(start), "--count", str(count),
            "--fmu", str(fmu.fmu_path), "--unzip-dir", str(fmu.unzip_dir)]
     if other is not None:
         cmd += ["--other-fmu", str(other.fmu_path), "--other-unzip-dir", str(other.unzip_dir)]
     with tempfile.TemporaryFile() as stderr:
-        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=stderr, stdin=subprocess.DEVNULL)
+        # A panic's message still reaches stderr and the logger; its backtrace would only
+        # slow the caught panics down (symbolization), so it is off.
+        env = dict(os.environ, RUST_BACKTRACE="0")
+        proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=stderr,
+                                stdin=subprocess.DEVNULL, env=env)
         current = start
         started = False
         pending = b""
@@ -1109,7 +1122,8 @@ def fuzz_fmu(fmu, other, args) -> Summary:
     index = 0
     while index < args.sequences:
         count = min(args.batch, args.sequences - index)
-        index = run_batch(script, fmu, other, args.seed, index, count, args.timeout, summary)
+        index = run_batch(script, fmu, other, args.seed, index, count, args.timeout,
+                          args.max_step_size, summary)
     summary.elapsed_s = time.monotonic() - t0
     return summary
 
@@ -1136,7 +1150,7 @@ def print_summary(s: Summary, out=sys.stdout):
 
 
 def replay(fmu, other, args) -> int:
-    ctx = Context(fmu, other, args.seed)
+    ctx = Context(fmu, other, args.seed, args.max_step_size)
     ctx.sink.verbose = True
     seq = Sequence(ctx, args.replay, verbose=True)
     print(f"{fmu.identifier} sequence {args.replay} (seed {args.seed}):")
@@ -1154,6 +1168,9 @@ def main(argv=None) -> int:
     p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S,
                    help="seconds after which a sequence counts as a hang")
     p.add_argument("--json", type=pathlib.Path, help="write the full summary here")
+    p.add_argument("--max-step-size", type=float, default=INF,
+                   help="replace drawn communication steps larger than this (s); only to "
+                        "look past a known hang on huge steps, the default tries them all")
     p.add_argument("--replay", type=int, help="run this one sequence in-process, verbosely")
     # worker mode (internal)
     p.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)

@@ -24,6 +24,7 @@ ORDER = [
     "plant_numpy",
     "mission_master",
     "mission_fmpy",
+    "sweep_efficiency",
     "mission_master_vs_native",
     "mission_fmpy_vs_master",
 ]

@@ -120,18 +120,24 @@ impl Distribution {
     fn check(&self, name: &str) -> Result<(), String> {
         let ok = match *self {
             Distribution::Fixed { value } => value.is_finite(),
-            Distribution::Uniform { low, high } => low.is_finite() && high.is_finite() && low <= high,
+            Distribution::Uniform { low, high } => {
+                low.is_finite() && high.is_finite() && low <= high
+            }
             Distribution::Normal {
                 mean,
                 std,
                 low,
                 high,
-            } => mean.is_finite() && std >= 0.0 && low.is_finite() && high.is_finite() && low <= high,
+            } => {
+                mean.is_finite() && std >= 0.0 && low.is_finite() && high.is_finite() && low <= high
+            }
         };
         if ok {
             Ok(())
         } else {
-            Err(format!("parameters.{name}: {self:?} is not a valid distribution"))
+            Err(format!(
+                "parameters.{name}: {self:?} is not a valid distribution"
+            ))
         }
     }
 }
@@ -172,7 +178,11 @@ impl MissionParams {
     /// The current in NED (north, east, down), m/s.
     pub fn current_ned_m_s(&self) -> [f64; 3] {
         let (sin, cos) = self.current_direction_deg.to_radians().sin_cos();
-        [self.current_speed_m_s * cos, self.current_speed_m_s * sin, 0.0]
+        [
+            self.current_speed_m_s * cos,
+            self.current_speed_m_s * sin,
+            0.0,
+        ]
     }
 }
 
@@ -190,8 +200,7 @@ impl Config {
     }
 
     pub fn load(path: &std::path::Path) -> Result<Config, String> {
-        let text =
-            std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         Config::from_toml(&text).map_err(|e| format!("{}: {e}", path.display()))
     }
 

@@ -104,7 +104,13 @@ fn fly_mission(
         let metrics = worker
             .run(mission, params, strategy, speed)
             .map_err(|e| format!("mission {} {}: {e}", params.index, strategy.name()))?;
-        rows.push(Row::new(*params, strategy, speed, mission.e_max_m, &metrics));
+        rows.push(Row::new(
+            *params,
+            strategy,
+            speed,
+            mission.e_max_m,
+            &metrics,
+        ));
     }
     Ok([rows[0], rows[1], rows[2]])
 }
@@ -183,7 +189,12 @@ pub fn run(fmus: &Fmus, plan: &Plan, speeds: &Speeds) -> Result<Vec<Row>, String
     if let Some(e) = failure.into_inner().unwrap() {
         return Err(e);
     }
-    let mut rows: Vec<Row> = results.into_inner().unwrap().into_iter().flatten().collect();
+    let mut rows: Vec<Row> = results
+        .into_inner()
+        .unwrap()
+        .into_iter()
+        .flatten()
+        .collect();
     rows.sort_by_key(Row::key);
     Ok(rows)
 }

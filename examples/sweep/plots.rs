@@ -103,7 +103,11 @@ pub fn histograms(rows: &[Row], e_max_m: f64, out: &Path) -> PlotResult<Vec<Path
         Strategy::ALL
             .iter()
             .map(|&s| {
-                let values = rows.iter().filter(|r| r.strategy == s).filter_map(f).collect();
+                let values = rows
+                    .iter()
+                    .filter(|r| r.strategy == s)
+                    .filter_map(f)
+                    .collect();
                 (s, values)
             })
             .collect()
@@ -119,7 +123,7 @@ pub fn histograms(rows: &[Row], e_max_m: f64, out: &Path) -> PlotResult<Vec<Path
         &times,
         None,
     )?;
-    let (lo, hi) = span(errors.iter().flat_map(|(_, v)| v.iter().copied()));
+    let (_, hi) = span(errors.iter().flat_map(|(_, v)| v.iter().copied()));
     let limit = ERROR_AXIS_LIMIT * e_max_m;
     let error_file = out.join("max_error.svg");
     panels(
@@ -128,7 +132,7 @@ pub fn histograms(rows: &[Row], e_max_m: f64, out: &Path) -> PlotResult<Vec<Path
             "Max tracking error (red: e_max = {e_max_m} m; errors above {limit} m in the last bin)"
         ),
         "max error (m)",
-        (lo.min(0.0).max(0.0), hi.min(limit)),
+        (0.0, hi.min(limit)),
         &errors,
         Some(e_max_m),
     )?;

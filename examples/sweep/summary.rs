@@ -6,6 +6,9 @@
 use crate::rows::Row;
 use crate::runner::Strategy;
 
+/// The bound with room for SMRC's chattering overshoot (shared/design/smrc.md, "Facts that
+/// follow"; the factor tests/master_paper.rs allows), as a multiple of e_max.
+pub const NEAR_BOUND_FACTOR: f64 = 1.1;
 /// Percentiles reported (nearest rank), %.
 pub const PERCENTILES: [f64; 3] = [5.0, 50.0, 95.0];
 
@@ -47,6 +50,8 @@ pub struct StrategySummary {
     pub missions: usize,
     pub completed: usize,
     pub keeps_bound: usize,
+    /// Completed with max error <= [`NEAR_BOUND_FACTOR`] e_max.
+    pub near_bound: usize,
     pub speed_m_s: f64,
     pub completion_time_s: Option<Stats>,
     pub max_error_m: Option<Stats>,
@@ -66,6 +71,13 @@ pub fn summarize(rows: &[Row]) -> Vec<StrategySummary> {
                 missions: of.len(),
                 completed: times.len(),
                 keeps_bound: of.iter().filter(|r| r.keeps_bound()).count(),
+                near_bound: of
+                    .iter()
+                    .filter(|r| {
+                        r.completion_time_s.is_some()
+                            && r.max_error_m <= NEAR_BOUND_FACTOR * r.e_max_m
+                    })
+                    .count(),
                 speed_m_s: of.first().map_or(f64::NAN, |r| r.speed_m_s),
                 completion_time_s: Stats::of(&times),
                 max_error_m: Stats::of(&errors),
@@ -93,8 +105,9 @@ fn stats_cells(stats: &Option<Stats>, digits: usize) -> String {
 pub fn table(summaries: &[StrategySummary], e_max_m: f64) -> String {
     let mut out = format!(
         "| strategy | speed (m/s) | missions | completed | keeps e_max = {e_max_m} m | \
-         T mean (s) | T p5 | T p50 | T p95 | max error mean (m) | p5 | p50 | p95 | \
-         saturated mean (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+         within {NEAR_BOUND_FACTOR} e_max | T mean (s) | T p5 | T p50 | T p95 | \
+         max error mean (m) | p5 | p50 | p95 | saturated mean (s) |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     );
     for s in summaries {
         let fraction = |k: usize| {
@@ -105,12 +118,13 @@ pub fn table(summaries: &[StrategySummary], e_max_m: f64) -> String {
             }
         };
         out.push_str(&format!(
-            "| {} | {:.4} | {} | {:.1} % | {:.1} % | {} | {} | {} |\n",
+            "| {} | {:.4} | {} | {:.1} % | {:.1} % | {:.1} % | {} | {} | {} |\n",
             s.strategy.name(),
             s.speed_m_s,
             s.missions,
             fraction(s.completed),
             fraction(s.keeps_bound),
+            fraction(s.near_bound),
             stats_cells(&s.completion_time_s, 2),
             stats_cells(&s.max_error_m, 3),
             s.saturation_time_s

@@ -21,6 +21,9 @@
  *       every fmi2DoStep must return fmi2OK, and fmi2GetRealStatus(fmi2LastSuccessfulTime)
  *       must be STEPS * H within MAX_ULPS ulps.
  *
+ * DRIVER_DLCLOSE=1 in the environment: dlclose the library before exit.
+ * DRIVER_VERBOSE=1: print every message of the logger to stderr.
+ *
  * IN and OUT are comma-separated value references of Real inputs and outputs ("-" for none).
  * Exit status 0 when the check holds, 1 when it does not, 2 on a usage or setup error.
  *
@@ -286,13 +289,15 @@ static int run_growth(const Fmu *fmu, const Setup *s, uint64_t steps1, uint64_t 
     for (; k < steps1; k++) {
         step(fmu, s, c, 0, k, out);
     }
-    size_t heap1 = mallinfo2().uordblks;
+    /* RSS first: reading /proc/self/statm allocates and frees a FILE, whose chunk glibc's
+     * tcache keeps and mallinfo2 then counts as in use; read it before both heap figures. */
     long rss1 = rss_kib();
+    size_t heap1 = mallinfo2().uordblks;
     for (; k < steps2; k++) {
         step(fmu, s, c, 0, k, out);
     }
-    size_t heap2 = mallinfo2().uordblks;
     long rss2 = rss_kib();
+    size_t heap2 = mallinfo2().uordblks;
     fmu->free_instance(c);
     long heap_growth = (long)heap2 - (long)heap1;
     long rss_growth = rss2 - rss1;
@@ -453,8 +458,11 @@ int main(int argc, char **argv) {
     } else {
         usage();
     }
-    /* The library is closed like an importer would (fmpy does): what the FMU left behind
-     * in process-wide storage then shows in valgrind's leak summary. */
-    dlclose(fmu.handle);
+    /* With DRIVER_DLCLOSE set the library is closed as an importer may do (fmpy does):
+     * whatever the FMU keeps in process-wide storage then shows as lost in valgrind's leak
+     * summary. Without it the library stays loaded until exit. */
+    if (getenv("DRIVER_DLCLOSE") != NULL) {
+        dlclose(fmu.handle);
+    }
     return status;
 }

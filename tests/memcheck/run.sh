@@ -4,11 +4,13 @@
 #   tests/memcheck/run.sh memcheck [FMU...]  100 instantiate-initialize-simulate-free cycles of
 #                                            each FMU under valgrind memcheck: 0 errors, 0 bytes
 #                                            definitely lost
+#   tests/memcheck/run.sh memcheck-unload [FMU...]  the same, with the library dlclosed before
+#                                            exit as an importer may do (fmpy does)
 #   tests/memcheck/run.sh growth   [FMU...]  heap and RSS after 1e5 and after 1e6 steps
 #   tests/memcheck/run.sh threads  [FMU...]  8 instances in 8 threads = each run alone, bit for bit
 #   tests/memcheck/run.sh longrun  [FMU...]  STEPS (default 1e7) steps of 1 ms of FirstOrder:
 #                                            every step accepted, final time STEPS * 1 ms +- 4 ulps
-#   tests/memcheck/run.sh all      [FMU...]  all four
+#   tests/memcheck/run.sh all      [FMU...]  memcheck, growth, threads and longrun
 #
 # Environment: LONGRUN_STEPS (default 10000000), MEMCHECK_CYCLES (100), MEMCHECK_STEPS (100),
 # GROWTH_STEPS1 / GROWTH_STEPS2 (1e5 / 1e6), THREADS (8), THREAD_STEPS (2000), WORK_DIR (a
@@ -30,6 +32,10 @@ work="${WORK_DIR:-$(mktemp -d /tmp/fmu-memcheck.XXXXXX)}"
 mkdir -p "$work"
 cleanup() { [[ -n "${WORK_DIR:-}" ]] || rm -rf "$work"; }
 trap cleanup EXIT
+
+# A caught panic (FirstOrder's trigger_panic cycles) must not depend on the caller's
+# environment: no backtrace capture (its symbolization caches would show as reachable memory).
+export RUST_BACKTRACE=0
 
 driver="$work/driver"
 gcc -std=c11 -O2 -g -Wall -Wextra -Werror -I"$repo/include" -o "$driver" "$here/driver.c" \
@@ -82,20 +88,26 @@ run_one() {
     local panic_arg=()
     [[ "$panic" != "-1" ]] && panic_arg=("$panic")
 
-    if [[ "$mode" == memcheck || "$mode" == all ]]; then
-        local log="$work/$id.valgrind.txt"
-        echo "== memcheck $id: $cycles cycles of $cycle_steps steps of $h s"
-        if valgrind --quiet --leak-check=full --errors-for-leak-kinds=definite \
-            --show-leak-kinds=definite,possible --error-exitcode=1 --log-file="$log" \
-            "$driver" cycles "$lib" "$guid" "$dir/resources" "$cycles" "$cycle_steps" "$h" \
-            "$in" "$out" "${panic_arg[@]}"; then
-            echo "memcheck $id: PASS (0 errors, 0 bytes definitely lost)"
-        else
-            echo "memcheck $id: FAIL"; cat "$log"; failures=$((failures + 1))
+    if [[ "$mode" == memcheck || "$mode" == memcheck-unload || "$mode" == all ]]; then
+        local log="$work/$id.valgrind.txt" unload=() what="library kept loaded"
+        if [[ "$mode" == memcheck-unload ]]; then
+            unload=(env DRIVER_DLCLOSE=1)
+            what="library dlclosed before exit"
         fi
-        # The summary without --quiet, for the record.
-        valgrind --leak-check=full "$driver" cycles "$lib" "$guid" "$dir/resources" 2 10 "$h" \
-            "$in" "$out" 2>&1 | grep -E "ERROR SUMMARY|definitely lost|indirectly lost|possibly lost|still reachable|total heap usage" | sed "s/^/  (2 cycles) /" || true
+        echo "== memcheck $id: $cycles cycles of $cycle_steps steps of $h s ($what)"
+        if "${unload[@]}" valgrind --leak-check=full --errors-for-leak-kinds=definite \
+            --show-leak-kinds=definite --keep-debuginfo=yes --error-exitcode=1 \
+            --log-file="$log" "$driver" cycles "$lib" "$guid" "$dir/resources" "$cycles" \
+            "$cycle_steps" "$h" "$in" "$out" "${panic_arg[@]}" \
+            && grep -q "ERROR SUMMARY: 0 errors" "$log" \
+            && ! grep -E "definitely lost: [1-9]" "$log" >/dev/null; then
+            echo "memcheck $id: PASS"
+        else
+            echo "memcheck $id: FAIL"; sed -n '/definitely lost in/,/^==[0-9]*== $/p' "$log" | head -60
+            failures=$((failures + 1))
+        fi
+        grep -E "total heap usage|definitely lost:|indirectly lost:|possibly lost:|still reachable:|ERROR SUMMARY" \
+            "$log" | sed -E "s/^==[0-9]+== +/  valgrind: /" || true
     fi
     if [[ "$mode" == growth || "$mode" == all ]]; then
         echo "== growth $id: $growth1 vs $growth2 steps of $h s"
@@ -127,13 +139,13 @@ run_one() {
 }
 
 case "$mode" in
-    memcheck)
+    memcheck | memcheck-unload)
         if ! command -v valgrind >/dev/null; then
             echo "valgrind is not installed (Debian: apt-get install valgrind)" >&2
             exit 3
         fi ;;
     growth | threads | longrun | all) ;;
-    *) echo "usage: $0 memcheck|growth|threads|longrun|all [FMU...]" >&2; exit 2 ;;
+    *) echo "usage: $0 memcheck|memcheck-unload|growth|threads|longrun|all [FMU...]" >&2; exit 2 ;;
 esac
 
 for fmu in "${fmus[@]}"; do

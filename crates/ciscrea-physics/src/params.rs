@@ -22,6 +22,13 @@ pub const CISCREA_THRUST_MAX_N: f64 = 14.71;
 /// (`docs/plant.md`, `examples/convergence.rs`) whose error stays far below 1 mm.
 pub const DEFAULT_INTERNAL_STEP_S: f64 = 0.01;
 
+/// Most internal RK4 sub-steps one communication step may take (a bound on the work of one
+/// [`crate::Vehicle::step`], so that a careless 1e9 s step is refused instead of running for
+/// hours). Chosen (assumed) so that no legitimate use meets it: 10^6 sub-steps are 10^4 s of
+/// simulated time at the default 0.01 s internal step, and about 0.35 s of CPU time in a
+/// release build (measured through the FMU, `docs/plant.md`, "Integration").
+pub const MAX_SUB_STEPS_PER_STEP: u64 = 1_000_000;
+
 /// Largest internal step per thruster time constant that this model accepts: RK4 is stable
 /// for h / tau < 2.785 on the lag's real eigenvalue -1/tau; 2 keeps a margin.
 pub const RK4_STABLE_STEP_PER_TIME_CONSTANT: f64 = 2.0;

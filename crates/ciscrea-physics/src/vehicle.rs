@@ -5,9 +5,9 @@ use nalgebra::{Vector3, Vector6};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{Plant, PlantInputs};
-use crate::integrator::{rk4_step, sub_steps};
+use crate::integrator::{WHOLE_STEP_TOLERANCE, rk4_step, sub_steps};
 use crate::kinematics::{euler_from_quaternion, quaternion_from_euler};
-use crate::params::{ParamError, VehicleParams};
+use crate::params::{MAX_SUB_STEPS_PER_STEP, ParamError, VehicleParams};
 use crate::state::State;
 use crate::thrusters::{THRUSTER_COUNT, target_thrust_n};
 
@@ -16,6 +16,9 @@ use crate::thrusters::{THRUSTER_COUNT, target_thrust_n};
 pub enum StepError {
     /// The step size is not a positive finite number, s.
     InvalidStepSize(f64),
+    /// The step needs more than [`MAX_SUB_STEPS_PER_STEP`] internal steps; nothing was
+    /// computed.
+    TooManySubSteps { step_s: f64, internal_step_s: f64 },
     /// The integration produced a non-finite state (an input or parameter out of any
     /// physical range, or an unstable internal step).
     NonFiniteState { step_s: f64 },
@@ -25,6 +28,17 @@ impl std::fmt::Display for StepError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             StepError::InvalidStepSize(h) => write!(f, "step size {h} s is not positive"),
+            StepError::TooManySubSteps {
+                step_s,
+                internal_step_s,
+            } => write!(
+                f,
+                "a step of {step_s} s needs {:e} internal RK4 sub-steps of {internal_step_s} s \
+                 (internal_step), more than the {MAX_SUB_STEPS_PER_STEP} one step may take \
+                 (at most {} s per step); the state before the step is kept",
+                step_s / internal_step_s,
+                max_step_s(*internal_step_s)
+            ),
             StepError::NonFiniteState { step_s } => write!(
                 f,
                 "the vehicle's state turned non-finite during a step of {step_s} s \
@@ -36,6 +50,19 @@ impl std::fmt::Display for StepError {
 }
 
 impl std::error::Error for StepError {}
+
+/// Whether a step of `step_s` needs at most [`MAX_SUB_STEPS_PER_STEP`] internal steps of
+/// `internal_step_s` (with the tolerance of [`sub_steps`], so that any step up to
+/// [`max_step_s`] as computed in floating point passes).
+fn within_sub_step_limit(step_s: f64, internal_step_s: f64) -> bool {
+    step_s / internal_step_s <= MAX_SUB_STEPS_PER_STEP as f64 * (1.0 + WHOLE_STEP_TOLERANCE)
+}
+
+/// The longest step [`Vehicle::step`] takes with internal steps of `internal_step_s`, s:
+/// [`MAX_SUB_STEPS_PER_STEP`] of them.
+pub fn max_step_s(internal_step_s: f64) -> f64 {
+    MAX_SUB_STEPS_PER_STEP as f64 * internal_step_s
+}
 
 /// The Ciscrea plant: the equations, the state, and the inputs (thruster commands, current).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -156,12 +183,26 @@ impl Vehicle {
             .dot(&(self.plant.mass_matrix() * self.state.nu))
     }
 
+    /// The longest step [`Vehicle::step`] accepts, s: [`MAX_SUB_STEPS_PER_STEP`] internal
+    /// steps.
+    pub fn max_step_s(&self) -> f64 {
+        max_step_s(self.params().internal_step_s)
+    }
+
     /// Advances by `step_s` with the commands and current held constant: whole internal
     /// steps of `internal_step_s`, then a shorter one for the remainder. Computes into a
-    /// copy and commits only a finite state.
+    /// copy and commits only a finite state. A step longer than [`Vehicle::max_step_s`]
+    /// (more than [`MAX_SUB_STEPS_PER_STEP`] sub-steps) is refused before any work.
     pub fn step(&mut self, step_s: f64) -> Result<(), StepError> {
         if !(step_s > 0.0 && step_s.is_finite()) {
             return Err(StepError::InvalidStepSize(step_s));
+        }
+        let internal_step_s = self.params().internal_step_s;
+        if !within_sub_step_limit(step_s, internal_step_s) {
+            return Err(StepError::TooManySubSteps {
+                step_s,
+                internal_step_s,
+            });
         }
         let inputs = PlantInputs {
             target_thrust_n: self.target_thrust_n(),
@@ -185,5 +226,60 @@ impl Vehicle {
         }
         self.state = x;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vehicle() -> Vehicle {
+        let mut vehicle = Vehicle::new(VehicleParams::default()).expect("default parameters");
+        vehicle.set_commands([0.5, -0.3, 0.2, 0.1, 0.8, -0.6]);
+        vehicle
+    }
+
+    #[test]
+    fn a_step_of_more_than_the_maximum_sub_steps_is_refused_and_changes_nothing() {
+        let mut vehicle = vehicle();
+        let before = vehicle.clone();
+        let dt = vehicle.params().internal_step_s;
+        // 10^6 sub-steps of 0.01 s: 10^4 s.
+        assert!((vehicle.max_step_s() - MAX_SUB_STEPS_PER_STEP as f64 * dt).abs() < 1e-9);
+        for step_s in [1e9, 1e300, 2.0 * vehicle.max_step_s()] {
+            let error = vehicle.step(step_s).unwrap_err();
+            assert_eq!(
+                error,
+                StepError::TooManySubSteps {
+                    step_s,
+                    internal_step_s: dt
+                }
+            );
+            assert_eq!(vehicle, before, "a refused step of {step_s} s changed the state");
+        }
+        let message = StepError::TooManySubSteps {
+            step_s: 1e9,
+            internal_step_s: dt,
+        }
+        .to_string();
+        for part in ["1000000000 s", "1e11 internal RK4 sub-steps of 0.01 s", "1000000"] {
+            assert!(message.contains(part), "{part:?} not in {message:?}");
+        }
+        // Still usable after the refusals.
+        vehicle.step(0.1).unwrap();
+        assert_ne!(vehicle.state(), before.state());
+    }
+
+    #[test]
+    fn the_limit_itself_and_its_floating_point_neighbours_are_accepted() {
+        // Without running 10^6 sub-steps: the check alone, at internal steps whose product
+        // with 10^6 is not exact in binary.
+        for dt in [0.01, 0.003, 1e-6, 1.0] {
+            let max = max_step_s(dt);
+            assert!(within_sub_step_limit(max, dt), "dt = {dt}");
+            assert!(within_sub_step_limit(f64::from_bits(max.to_bits() + 1), dt));
+            assert!(within_sub_step_limit(dt, dt));
+            assert!(!within_sub_step_limit(max * (1.0 + 1e-6), dt), "dt = {dt}");
+        }
     }
 }

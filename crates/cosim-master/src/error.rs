@@ -176,6 +176,8 @@ pub enum CoSimError {
     BadStopTime { start: f64, stop: f64 },
     #[error("the stop condition {0} is not a Boolean variable")]
     BadStopCondition(String),
+    #[error(transparent)]
+    Pacing(#[from] crate::pacing::PacingError),
     #[error("the instance order must name every instance exactly once")]
     BadOrder,
     #[error("cannot write {path}: {source}")]

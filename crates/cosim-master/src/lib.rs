@@ -7,6 +7,8 @@
 //!   instance, the function, the status and the messages the FMU logged.
 //! - [`CoSimulation`] connects several instances, steps them at a fixed communication step
 //!   (Gauss-Seidel or Jacobi), records outputs and stops at a time or on a Boolean output.
+//! - [`pacing`] paces the step loop to the wall clock ([`CoSimulation::realtime`]) and
+//!   accounts for overruns; [`CoSimulation::cancel_flag`] stops a run cleanly.
 //! - [`conformance`] checks that a controller FMU can drive the CiscreaAuv plant.
 //!
 //! `unsafe` is confined to the `loader` module.
@@ -19,6 +21,7 @@ pub mod error;
 mod loader;
 pub mod logging;
 pub mod model_description;
+pub mod pacing;
 
 pub use cosim::{
     CoSimulation, Connection, Order, Recording, SimulationResult, StopCondition, StopReason,
@@ -30,3 +33,4 @@ pub use logging::{LogMessage, LogOptions, LogStatus};
 pub use model_description::{
     BaseType, Causality, ModelDescription, ScalarVariable, StartValue, Variability,
 };
+pub use pacing::{Clock, Overrun, Pacer, PacingReport, RealTime, WallClock};

@@ -5,7 +5,9 @@ use std::ffi::CString;
 use std::path::Path;
 
 use fmi2::{fmi2Discard, fmi2Error, fmi2Fatal, fmi2OK, fmi2Status, fmi2Warning};
-use fmu_model::{Experiment, FmuModel, InstantiationContext, ModelError, Severity, StepRequest};
+use fmu_model::{
+    Experiment, FmuModel, InstantiationContext, ModelError, Severity, StepLimit, StepRequest,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::clock::Clock;
@@ -66,9 +68,26 @@ impl Default for LayerState {
     }
 }
 
+/// Why fmi2DoStep refuses a step of `step_size` s from `time` s that is beyond the model's
+/// [`StepLimit`]: names the step, the unit of work and its size, the limit and what to do.
+pub fn step_limit_refusal(time: f64, step_size: f64, limit: &StepLimit) -> String {
+    format!(
+        "fmi2DoStep: a communication step of {step_size} s from {time} s needs {:e} {} of {} s \
+         ({}), more than the {} this FMU computes in one call: its longest step is {} s. Take \
+         shorter steps; nothing was computed and the instance is still in stepComplete",
+        step_size / limit.unit_s,
+        limit.unit_name,
+        limit.unit_s,
+        limit.unit_parameter,
+        limit.max_units,
+        limit.max_step_size_s()
+    )
+}
+
 /// An instance of model `M`.
 pub struct Instance<M: FmuModel> {
-    pub table: &'static ModelTable,
+    /// The instance's own table of the model's variables and GUID, built at fmi2Instantiate.
+    pub table: ModelTable,
     pub log: Logger,
     pub context: InstantiationContext,
     pub model: M,
@@ -106,14 +125,15 @@ fn resource_dir(location: Option<&str>) -> Result<std::path::PathBuf, String> {
 }
 
 impl<M: FmuModel> Instance<M> {
-    /// fmi2Instantiate (spec 2.1.5) after the pointer checks: refuses ModelExchange, another
-    /// GUID, and a missing resource folder when the model needs one.
+    /// fmi2Instantiate (spec 2.1.5) after the pointer checks: refuses ModelExchange, a GUID
+    /// other than that of `table` (the table just built for this instance), and a missing
+    /// resource folder when the model needs one.
     pub fn instantiate(
-        table: &'static ModelTable,
+        table: ModelTable,
         log: Logger,
         request: &InstantiateRequest<'_>,
     ) -> Option<Box<Self>> {
-        let fail = |message: String| {
+        let fail = |message: String| -> Option<Box<Self>> {
             log.error(&format!("fmi2Instantiate: {message}"));
             None
         };
@@ -291,8 +311,10 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// fmi2DoStep (spec 4.2.2). Bad arguments (a step that is not positive and finite, a
-    /// communication point that is not the FMU's time, a step past the stop time) are refused
-    /// with fmi2Error and change nothing; an error of the model moves to the error state.
+    /// communication point that is not the FMU's time, a step past the stop time, a step
+    /// longer than the model's [`FmuModel::step_limit`]) are refused with fmi2Error before the
+    /// model runs and change nothing: the instance stays in stepComplete. An error of the
+    /// model itself moves to the error state.
     pub fn do_step(&mut self, current_communication_point: f64, step_size: f64) -> fmi2Status {
         self.log.info_with(LOG_CALLS, || {
             format!(
@@ -335,6 +357,11 @@ impl<M: FmuModel> Instance<M> {
                 ));
             }
         }
+        if let Some(limit) = self.model.step_limit() {
+            if !limit.allows(step_size) {
+                return self.refuse(&step_limit_refusal(time, step_size, &limit));
+            }
+        }
         let request = StepRequest {
             time,
             step_size,
@@ -375,7 +402,7 @@ mod tests {
     };
 
     use super::*;
-    use crate::table::table_of;
+    use crate::logging::Categories;
 
     /// A model that reads its resources folder and counts steps; it asks to terminate at
     /// step `TERMINATE_AT`.
@@ -387,6 +414,14 @@ mod tests {
     }
 
     const TERMINATE_AT: u64 = 5;
+
+    /// The test model's step limit: 8 units of 0.25 s, so steps up to exactly 2 s.
+    const LIMIT: StepLimit = StepLimit {
+        unit_s: 0.25,
+        max_units: 8,
+        unit_name: "test units",
+        unit_parameter: "unit",
+    };
 
     impl FmuModel for Files {
         fn info() -> ModelInfo {
@@ -429,6 +464,9 @@ mod tests {
         fn exit_initialization(&mut self, _log: &mut dyn Log) -> ModelResult<()> {
             Ok(())
         }
+        fn step_limit(&self) -> Option<StepLimit> {
+            Some(LIMIT)
+        }
         fn do_step(&mut self, r: &StepRequest, _log: &mut dyn Log) -> ModelResult<StepOutcome> {
             self.steps += 1;
             self.requests.push((r.time, r.step_size, r.step_index));
@@ -439,13 +477,24 @@ mod tests {
         }
     }
 
+    fn logger(table: &ModelTable) -> Logger {
+        Logger::new(
+            None,
+            std::ptr::null_mut(),
+            "t",
+            Categories::new(&table.info),
+            false,
+        )
+    }
+
     fn instantiate(location: Option<&str>) -> Option<Box<Instance<Files>>> {
-        let table = table_of::<Files>().unwrap();
-        let log = Logger::new(None, std::ptr::null_mut(), "t", &table.categories, false);
+        let table = ModelTable::of::<Files>().unwrap();
+        let log = logger(&table);
+        let guid = table.guid.clone();
         let request = InstantiateRequest {
             instance_name: "t",
             co_simulation: true,
-            guid: Some(&table.guid),
+            guid: Some(&guid),
             resource_location: location,
         };
         Instance::instantiate(table, log, &request)
@@ -474,11 +523,12 @@ mod tests {
 
     #[test]
     fn wrong_guid_and_model_exchange_are_refused() {
-        let table = table_of::<Files>().unwrap();
+        let guid = ModelTable::of::<Files>().unwrap().guid;
         let dir = temp_dir("guid");
         let uri = format!("file://{}", dir.display());
-        for (co_simulation, guid) in [(true, "{other}"), (false, table.guid.as_str())] {
-            let log = Logger::new(None, std::ptr::null_mut(), "t", &table.categories, false);
+        for (co_simulation, guid) in [(true, "{other}"), (false, guid.as_str())] {
+            let table = ModelTable::of::<Files>().unwrap();
+            let log = logger(&table);
             let request = InstantiateRequest {
                 instance_name: "t",
                 co_simulation,
@@ -488,6 +538,43 @@ mod tests {
             assert!(Instance::<Files>::instantiate(table, log, &request).is_none());
         }
         std::fs::remove_dir(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_step_beyond_the_model_limit_is_refused_before_the_model_runs() {
+        let dir = temp_dir("limit");
+        let mut inst = instantiate(Some(&format!("file://{}", dir.display()))).unwrap();
+        assert_eq!(inst.enter_initialization_mode(), fmi2OK); // no stop time
+        assert_eq!(inst.exit_initialization_mode(), fmi2OK);
+        // 8 units of 0.25 s: 2 s is the longest step; the next double above it is refused,
+        // and so are the importer's careless 1e9 s and 1e300 s.
+        let above = f64::from_bits(2.0_f64.to_bits() + 1);
+        for h in [above, 1e9, 1e300] {
+            assert_eq!(inst.do_step(0.0, h), fmi2Error, "step of {h} s");
+            assert_eq!(inst.layer.state, State::StepComplete, "a refusal, not an error");
+            assert_eq!(inst.layer.clock.time(), 0.0);
+            assert_eq!(inst.layer.clock.steps(), 0);
+        }
+        assert!(inst.model.requests.is_empty(), "refused steps reach no model");
+        // Still usable: the longest step, then a short one.
+        assert_eq!(inst.do_step(0.0, 2.0), fmi2OK);
+        assert_eq!(inst.do_step(2.0, 0.1), fmi2OK);
+        assert_eq!(inst.model.requests, vec![(0.0, 2.0, 0), (2.0, 0.1, 1)]);
+        std::fs::remove_dir(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_step_limit_refusal_names_step_unit_and_limit() {
+        let message = step_limit_refusal(0.0, 1e9, &LIMIT);
+        for part in [
+            "1000000000 s",
+            "4e9 test units of 0.25 s (unit)",
+            "more than the 8 ",
+            "longest step is 2 s",
+            "stepComplete",
+        ] {
+            assert!(message.contains(part), "{part:?} not in {message:?}");
+        }
     }
 
     #[test]

@@ -17,13 +17,16 @@
 //! - [`values`]: value references, types, causality per state, NaN, ranges, clamping;
 //! - [`clock`]: the drift-free FMU time and the tolerance on `currentCommunicationPoint`;
 //! - [`fmu_state`]: FMU states and their serialized form;
+//! - [`table`]: the variables by value reference, what may be set when, the GUID;
 //! - [`logging`]: the logger callback and the log categories;
 //! - [`resource_uri`]: the `file:` URI of the resources folder;
 //! - [`status`]: fmi2Get*Status and the functions the capability flags rule out.
 //!
 //! Only [`shims`], [`ffi`] and the logger call in [`logging`] use `unsafe`; every other
-//! module is safe Rust. The layer keeps no mutable state shared between instances; the only
-//! process-wide data is a read-only cache of each model type's variable table and GUID.
+//! module is safe Rust. The layer keeps no process-wide state at all: each instance builds and
+//! owns its variable table, GUID and log categories ([`table`], [`logging`]) in
+//! fmi2Instantiate, and fmi2FreeInstance releases them, so nothing outlives the instances
+//! when an importer dlcloses the library.
 //!
 //! The capability flags this layer implements, for the modelDescription.xml writer:
 //! [`CAPABILITIES`].

@@ -19,8 +19,7 @@ use fmi2::{
     fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Discard, fmi2Error, fmi2Fatal, fmi2OK,
     fmi2Status, fmi2Warning,
 };
-
-use crate::table::Categories;
+use fmu_model::{ModelInfo, STANDARD_LOG_CATEGORIES};
 
 /// The categories the layer itself writes to (from `fmu_model::STANDARD_LOG_CATEGORIES`).
 pub const LOG_EVENTS: &str = "logEvents";
@@ -41,6 +40,45 @@ pub fn to_c_string(text: &str) -> CString {
     }
 }
 
+/// The log categories of a model (spec 2.2.4, LogCategories): the standard ones first, then
+/// the model's own, each name also as a C string for the logger.
+#[derive(Debug, Default)]
+pub struct Categories {
+    pub names: Vec<&'static str>,
+    pub c_names: Vec<CString>,
+}
+
+impl Categories {
+    /// [`STANDARD_LOG_CATEGORIES`] followed by `info.log_categories`, duplicates dropped.
+    pub fn new(info: &ModelInfo) -> Self {
+        let mut names: Vec<&'static str> = Vec::new();
+        for &(name, _) in STANDARD_LOG_CATEGORIES.iter().chain(info.log_categories) {
+            if !names.contains(&name) {
+                names.push(name);
+            }
+        }
+        let c_names = names.iter().map(|n| to_c_string(n)).collect();
+        Categories { names, c_names }
+    }
+
+    /// No categories (a logger for messages of a failed fmi2Instantiate); allocates nothing.
+    pub fn none() -> Self {
+        Categories::default()
+    }
+
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|&n| n == name)
+    }
+
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+}
+
 /// The importer's logger and what fmi2SetDebugLogging enabled.
 pub struct Logger {
     callback: fmi2CallbackLogger,
@@ -49,7 +87,7 @@ pub struct Logger {
     logging_on: bool,
     /// Per category of `categories`, whether fmi2OK messages of it are delivered.
     enabled: Vec<bool>,
-    categories: &'static Categories,
+    categories: Categories,
 }
 
 impl Logger {
@@ -58,7 +96,7 @@ impl Logger {
         callback: fmi2CallbackLogger,
         environment: fmi2ComponentEnvironment,
         instance_name: &str,
-        categories: &'static Categories,
+        categories: Categories,
         logging_on: bool,
     ) -> Self {
         Logger {
@@ -220,6 +258,40 @@ impl fmu_model::Log for ModelLog<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn categories_standard_first_then_model() {
+        let info = ModelInfo {
+            model_name: "T",
+            model_identifier: "T",
+            description: "",
+            author: "",
+            version: "",
+            copyright: "",
+            license: "",
+            default_experiment: fmu_model::DefaultExperiment {
+                start_time: 0.0,
+                stop_time: 1.0,
+                tolerance: None,
+                step_size: 0.1,
+            },
+            // "logEvents" again: declared once only.
+            log_categories: &[("logModel", "the model's own"), ("logEvents", "again")],
+            needs_resources: false,
+            resources: Vec::new(),
+            documentation: "",
+        };
+        let categories = Categories::new(&info);
+        assert_eq!(categories.names[0], STANDARD_LOG_CATEGORIES[0].0);
+        assert_eq!(
+            categories.index("logModel"),
+            Some(STANDARD_LOG_CATEGORIES.len())
+        );
+        assert_eq!(categories.len(), STANDARD_LOG_CATEGORIES.len() + 1);
+        assert_eq!(categories.c_names[0].to_str().unwrap(), categories.names[0]);
+        assert_eq!(categories.index("nope"), None);
+        assert!(Categories::none().is_empty());
+    }
 
     #[test]
     fn nul_is_replaced() {

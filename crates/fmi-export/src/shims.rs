@@ -29,8 +29,8 @@ use crate::ffi::{self, PointerError};
 use crate::fmu_state::{self, SavedState, StateHeader};
 use crate::fsm::{self, Function, State};
 use crate::instance::{Instance, InstantiateRequest};
-use crate::logging::{LOG_CALLS, LOG_EVENTS, Logger};
-use crate::table::{self, Categories};
+use crate::logging::{Categories, LOG_CALLS, LOG_EVENTS, Logger};
+use crate::table::ModelTable;
 use crate::{status, values};
 
 /// The text of a panic payload.
@@ -151,22 +151,20 @@ fn bare_logger(
     instance_name: &str,
     logging_on: bool,
 ) -> Logger {
-    static NO_CATEGORIES: Categories = Categories {
-        names: Vec::new(),
-        c_names: Vec::new(),
-    };
     Logger::new(
         functions.and_then(|f| f.logger),
         functions.map_or(std::ptr::null_mut(), |f| f.componentEnvironment),
         instance_name,
-        &NO_CATEGORIES,
+        Categories::none(),
         logging_on,
     )
 }
 
 /// `fmi2Instantiate` (spec 2.1.5): NULL on any refusal, with the reason logged. NULL
 /// `functions` or a NULL logger are accepted (messages then go nowhere); the memory callbacks
-/// are never used (`canNotUseMemoryManagementFunctions="true"`).
+/// are never used (`canNotUseMemoryManagementFunctions="true"`). The instance builds its own
+/// [`ModelTable`] (variables, GUID) and log categories here and owns them: the layer keeps no
+/// process-wide state, so fmi2FreeInstance releases everything an instance allocated.
 ///
 /// # Safety
 /// See the module documentation.
@@ -197,7 +195,7 @@ pub unsafe fn instantiate<M: FmuModel>(
             bare_logger(functions, "", logging_on).error("fmi2Instantiate: instanceName is NULL");
             return None;
         };
-        let table = match table::table_of::<M>() {
+        let table = match ModelTable::of::<M>() {
             Ok(table) => table,
             Err(message) => {
                 bare_logger(functions, name, logging_on).error(&format!(
@@ -210,7 +208,7 @@ pub unsafe fn instantiate<M: FmuModel>(
             functions.and_then(|f| f.logger),
             functions.map_or(std::ptr::null_mut(), |f| f.componentEnvironment),
             name,
-            &table.categories,
+            Categories::new(&table.info),
             logging_on,
         );
         let request = InstantiateRequest {

@@ -1,22 +1,17 @@
-//! What the layer knows of a model type, built once per process: the variables indexed by
-//! value reference, what may be set when (spec 4.2.4, footnotes of the state table), the GUID
-//! and the log categories.
+//! What the layer knows of a model: the variables indexed by value reference, what may be set
+//! when (spec 4.2.4, footnotes of the state table), and the GUID.
 //!
-//! The only process-wide data of the layer is the cache of these tables, one per model type
-//! (read-only once built): two instances share nothing mutable.
-
-use std::any::TypeId;
-use std::collections::HashMap;
-use std::ffi::CString;
-use std::sync::{Mutex, OnceLock};
+//! Each instance builds its own table in fmi2Instantiate ([`ModelTable::of`]) and owns it: the
+//! layer keeps no process-wide data at all, so nothing is left behind when an importer
+//! dlcloses the library, and two instances share nothing. Building one is cheap (tens of
+//! microseconds for a hundred variables, most of it the GUID's hash), and it is done once per
+//! instance, never on the value or step paths.
 
 use fmu_model::{
-    Causality, FmuModel, Initial, ModelInfo, STANDARD_LOG_CATEGORIES, ValueReference, Variability,
-    Variable, VariableType,
+    Causality, FmuModel, Initial, ModelInfo, ValueReference, Variability, Variable, VariableType,
 };
 
 use crate::fsm::State;
-use crate::logging::to_c_string;
 
 /// The largest value reference the dense index accepts (4 Mi entries of 4 bytes).
 const MAX_VALUE_REFERENCE: ValueReference = 1 << 22;
@@ -187,40 +182,7 @@ impl Entry {
     }
 }
 
-/// The log categories: the standard ones first, then the model's (names as C strings for the
-/// logger).
-#[derive(Debug)]
-pub struct Categories {
-    pub names: Vec<&'static str>,
-    pub c_names: Vec<CString>,
-}
-
-impl Categories {
-    fn new(info: &ModelInfo) -> Self {
-        let mut names: Vec<&'static str> = Vec::new();
-        for &(name, _) in STANDARD_LOG_CATEGORIES.iter().chain(info.log_categories) {
-            if !names.contains(&name) {
-                names.push(name);
-            }
-        }
-        let c_names = names.iter().map(|n| to_c_string(n)).collect();
-        Categories { names, c_names }
-    }
-
-    pub fn index(&self, name: &str) -> Option<usize> {
-        self.names.iter().position(|&n| n == name)
-    }
-
-    pub fn len(&self) -> usize {
-        self.names.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.names.is_empty()
-    }
-}
-
-/// The layer's view of a model type.
+/// The layer's view of a model.
 #[derive(Debug)]
 pub struct ModelTable {
     pub info: ModelInfo,
@@ -228,10 +190,14 @@ pub struct ModelTable {
     pub entries: Vec<Entry>,
     /// Position in `entries` by value reference ([`NO_VARIABLE`] for none).
     index: Vec<u32>,
-    pub categories: Categories,
 }
 
 impl ModelTable {
+    /// The table of model type `M`, from `M::info()` and `M::variables()`.
+    pub fn of<M: FmuModel>() -> Result<ModelTable, String> {
+        ModelTable::build(M::info(), M::variables())
+    }
+
     /// Builds the table of a model's declaration; refuses duplicate or huge value
     /// references.
     pub fn build(info: ModelInfo, variables: Vec<Variable>) -> Result<ModelTable, String> {
@@ -254,14 +220,12 @@ impl ModelTable {
             }
             *slot = u32::try_from(position).map_err(|_| "too many variables".to_string())?;
         }
-        let categories = Categories::new(&info);
         let entries = variables.into_iter().map(Entry::new).collect();
         Ok(ModelTable {
             info,
             guid,
             entries,
             index,
-            categories,
         })
     }
 
@@ -271,36 +235,6 @@ impl ModelTable {
         let position = *self.index.get(vr as usize)?;
         self.entries.get(position as usize)
     }
-}
-
-type Registry = Mutex<HashMap<TypeId, &'static ModelTable>>;
-
-fn registry() -> &'static Registry {
-    static REGISTRY: OnceLock<Registry> = OnceLock::new();
-    REGISTRY.get_or_init(|| Mutex::new(HashMap::new()))
-}
-
-/// The table of model type `M`, built on first use (calls `M::info()` and `M::variables()`
-/// once per process). Tables live as long as the process (or the loaded library).
-pub fn table_of<M: FmuModel>() -> Result<&'static ModelTable, String> {
-    let key = TypeId::of::<M>();
-    let lookup = || {
-        registry()
-            .lock()
-            .unwrap_or_else(|poisoned| poisoned.into_inner())
-            .get(&key)
-            .copied()
-    };
-    if let Some(table) = lookup() {
-        return Ok(table);
-    }
-    // Built outside the lock: the model's code may panic, which must not poison the
-    // registry for other model types.
-    let built = ModelTable::build(M::info(), M::variables())?;
-    let mut map = registry()
-        .lock()
-        .unwrap_or_else(|poisoned| poisoned.into_inner());
-    Ok(*map.entry(key).or_insert_with(|| Box::leak(Box::new(built))))
 }
 
 #[cfg(test)]
@@ -376,16 +310,5 @@ mod tests {
                 .unwrap()
                 .contains("fixed")
         );
-    }
-
-    #[test]
-    fn categories_standard_first_then_model() {
-        let table = ModelTable::build(info(), variables()).unwrap();
-        assert_eq!(table.categories.names[0], STANDARD_LOG_CATEGORIES[0].0);
-        assert_eq!(
-            table.categories.index("logModel"),
-            Some(STANDARD_LOG_CATEGORIES.len())
-        );
-        assert_eq!(table.categories.index("nope"), None);
     }
 }

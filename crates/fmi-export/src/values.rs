@@ -16,7 +16,7 @@ use fmu_model::{FmuModel, ModelError, ModelResult, Severity, ValueReference};
 
 use crate::instance::Instance;
 use crate::logging::{LOG_CALLS, to_c_string};
-use crate::table::{Entry, Kind, SetPhase};
+use crate::table::{Entry, Kind, ModelTable, SetPhase};
 
 /// A String argument of fmi2SetString, as read from its C pointer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -26,14 +26,13 @@ pub enum StringArg<'a> {
     NotUtf8,
 }
 
-/// The entry of `vr` if it is a variable of `kind`, else the message.
-fn lookup<M: FmuModel>(
-    inst: &Instance<M>,
+/// The entry of `vr` in the instance's table if it is a variable of `kind`, else the message.
+fn lookup<'t>(
+    table: &'t ModelTable,
     function: &str,
     vr: ValueReference,
     kind: Kind,
-) -> Result<&'static Entry, String> {
-    let table = inst.table;
+) -> Result<&'t Entry, String> {
     match table.entry(vr) {
         Some(entry) if entry.kind == kind => Ok(entry),
         Some(entry) => Err(format!(
@@ -171,7 +170,7 @@ fn get_batch<M: FmuModel, T, C: Copy>(
         return status;
     }
     for &vr in vrs {
-        if let Err(message) = lookup(inst, function, vr, kind) {
+        if let Err(message) = lookup(&inst.table, function, vr, kind) {
             return inst.refuse(&message);
         }
     }
@@ -196,7 +195,7 @@ pub fn get_string<M: FmuModel>(
         return status;
     }
     for &vr in vrs {
-        if let Err(message) = lookup(inst, function, vr, Kind::String) {
+        if let Err(message) = lookup(&inst.table, function, vr, Kind::String) {
             return inst.refuse(&message);
         }
     }
@@ -235,7 +234,7 @@ pub fn set_real<M: FmuModel>(
     }
     let mut clamped_any = false;
     for (&vr, &value) in vrs.iter().zip(values) {
-        let checked = lookup(inst, function, vr, Kind::Real).and_then(|entry| {
+        let checked = lookup(&inst.table, function, vr, Kind::Real).and_then(|entry| {
             settable(inst, function, entry, &value)?;
             if !value.is_finite() {
                 return Err(format!(
@@ -308,7 +307,7 @@ pub fn set_integer<M: FmuModel>(
         return status;
     }
     for (&vr, &value) in vrs.iter().zip(values) {
-        let checked = lookup(inst, function, vr, Kind::Integer).and_then(|entry| {
+        let checked = lookup(&inst.table, function, vr, Kind::Integer).and_then(|entry| {
             settable(inst, function, entry, &value)?;
             if value < entry.integer_min || value > entry.integer_max {
                 return Err(format!(
@@ -347,7 +346,7 @@ pub fn set_boolean<M: FmuModel>(
         return status;
     }
     for (&vr, &value) in vrs.iter().zip(values) {
-        let checked = lookup(inst, function, vr, Kind::Boolean)
+        let checked = lookup(&inst.table, function, vr, Kind::Boolean)
             .and_then(|entry| settable(inst, function, entry, &(value != 0)));
         if let Err(message) = checked {
             return inst.refuse(&message);
@@ -374,7 +373,7 @@ pub fn set_string<M: FmuModel>(
         return status;
     }
     for (i, (&vr, value)) in vrs.iter().zip(values).enumerate() {
-        let checked = lookup(inst, function, vr, Kind::String).and_then(|entry| {
+        let checked = lookup(&inst.table, function, vr, Kind::String).and_then(|entry| {
             let text = match value {
                 StringArg::Text(text) => *text,
                 StringArg::Null => {

@@ -14,7 +14,7 @@ pub mod variable;
 pub use guid::interface_guid;
 pub use model::{
     DefaultExperiment, Experiment, FmuModel, InstantiationContext, Log, ModelError, ModelInfo,
-    ModelResult, STANDARD_LOG_CATEGORIES, Severity, StepOutcome, StepRequest,
+    ModelResult, STANDARD_LOG_CATEGORIES, Severity, StepLimit, StepOutcome, StepRequest,
 };
 pub use variable::{
     Causality, Initial, RealAttributes, ValueReference, Variability, Variable, VariableType,

@@ -111,6 +111,35 @@ impl StepOutcome {
     };
 }
 
+/// The most work a model does in one fmi2DoStep: one unit of work (an internal integration
+/// step, a sample instant) per `unit_s` seconds of simulated time, at most `max_units` of them
+/// per call. The export layer refuses a longer communication step before the model sees it
+/// (fmi2Error, the instance stays in stepComplete), so that an importer's careless step
+/// (1e9 s with no stop time) cannot hang the host: it must take shorter steps instead.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepLimit {
+    /// Simulated time per unit of work, s (> 0).
+    pub unit_s: f64,
+    /// Units of work allowed in one call.
+    pub max_units: u64,
+    /// What a unit is, plural, for the refusal message, e.g. `"internal RK4 sub-steps"`.
+    pub unit_name: &'static str,
+    /// The parameter that sets `unit_s`, for the refusal message, e.g. `"internal_step"`.
+    pub unit_parameter: &'static str,
+}
+
+impl StepLimit {
+    /// The longest communication step accepted, s: `max_units * unit_s`.
+    pub fn max_step_size_s(&self) -> f64 {
+        self.max_units as f64 * self.unit_s
+    }
+
+    /// Whether a communication step of `step_size_s` is within the limit.
+    pub fn allows(&self, step_size_s: f64) -> bool {
+        step_size_s <= self.max_step_size_s()
+    }
+}
+
 /// The model's description for modelDescription.xml and the FMU's documentation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelInfo {
@@ -160,7 +189,8 @@ pub struct DefaultExperiment {
 pub trait FmuModel: Sized + Send + Clone + Serialize + DeserializeOwned + 'static {
     fn info() -> ModelInfo;
 
-    /// Every variable, value references unique. Called once per process by the layer.
+    /// Every variable, value references unique. The layer calls this (and [`FmuModel::info`])
+    /// at every fmi2Instantiate and keeps the result in the instance: keep both cheap.
     fn variables() -> Vec<Variable>;
 
     /// A fresh instance with every variable at its start value.
@@ -206,6 +236,14 @@ pub trait FmuModel: Sized + Send + Clone + Serialize + DeserializeOwned + 'stati
     /// fmi2ExitInitializationMode: check the parameters, compute the initial outputs.
     fn exit_initialization(&mut self, log: &mut dyn Log) -> ModelResult<()>;
 
+    /// The bound on the work of one fmi2DoStep, if the work grows with the step size (see
+    /// [`StepLimit`]); `None` (the default) for a model whose step costs the same whatever its
+    /// size. Called by the layer before every [`FmuModel::do_step`]: keep it cheap and
+    /// allocation-free.
+    fn step_limit(&self) -> Option<StepLimit> {
+        None
+    }
+
     /// fmi2DoStep from `request.time` to `request.time + request.step_size`. On an error the
     /// model leaves its state as it was before the call (compute, check, then commit), so that
     /// outputs never turn non-finite; the layer moves the instance to the FMI error state,
@@ -234,3 +272,24 @@ pub const STANDARD_LOG_CATEGORIES: &[(&str, &str)] = &[
     ),
     ("logCalls", "Every FMI call with its arguments"),
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn step_limit_is_units_times_unit_size() {
+        let limit = StepLimit {
+            unit_s: 0.25,
+            max_units: 8,
+            unit_name: "sub-steps",
+            unit_parameter: "h",
+        };
+        // 8 units of 0.25 s: exactly 2 s (both factors are exact in binary).
+        assert_eq!(limit.max_step_size_s(), 2.0);
+        assert!(limit.allows(2.0));
+        assert!(limit.allows(1e-9));
+        assert!(!limit.allows(2.0 + 4.0 * f64::EPSILON));
+        assert!(!limit.allows(1e300));
+    }
+}

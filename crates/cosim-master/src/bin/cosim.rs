@@ -3,12 +3,19 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use cosim_master::conformance::{self, CONTROLLER, PLANT};
 use cosim_master::{
-    CoSimulation, Connection, Fmu, Order, Recording, StopCondition, StopReason, VariablePath,
+    CoSimulation, Connection, Fmu, Order, RealTime, Recording, StopCondition, StopReason,
+    VariablePath,
 };
+
+/// The exit code of a run stopped by SIGINT (Ctrl-C), SIGTERM or SIGHUP: 128 + 2, the code
+/// a shell reports for a process killed by SIGINT, so that scripts see an interruption.
+const EXIT_INTERRUPTED: u8 = 130;
 
 const USAGE: &str = "\
 usage:
@@ -16,11 +23,16 @@ usage:
             [--param INSTANCE.VAR=VALUE ...] [--connect 'A.OUT -> B.IN' ...]
             [--step SECONDS] [--stop SECONDS] [--until INSTANCE.BOOLEAN] [--jacobi]
             [--record INSTANCE.VAR,...] [--out results.csv]
+            [--realtime] [--speed-factor FACTOR] [--log-overruns]
   cosim check --controller CONTROLLER.fmu [--plant PLANT.fmu]
   cosim info FILE.fmu
 
 run:   instances `controller` then `plant` (then any --fmu, in order), same-named outputs and
        inputs connected, Gauss-Seidel in that order unless --jacobi; records every output.
+       --realtime paces the steps to the wall clock (--speed-factor 2: twice as fast as
+       real time; it implies --realtime) and reports the overruns (--log-overruns: each
+       one as it happens). Ctrl-C (SIGINT) or SIGTERM stops the run after the current step,
+       writes what it has and exits with code 130 (a second signal exits at once).
 check: the conformance check of a controller against the CiscreaAuv contract; exit code 0
        if it CONFORMS, 1 if not.";
 
@@ -119,7 +131,7 @@ fn load(path: &str) -> Result<Fmu, String> {
 fn run(args: &[String]) -> Result<ExitCode, String> {
     let o = Options::parse(
         args,
-        &["jacobi"],
+        &["jacobi", "realtime", "log-overruns"],
         &[
             "plant",
             "controller",
@@ -131,8 +143,11 @@ fn run(args: &[String]) -> Result<ExitCode, String> {
             "until",
             "record",
             "out",
+            "speed-factor",
         ],
     )?;
+    // First, so that a signal while the FMUs load also ends the run cleanly (at t_start).
+    let interrupted = interrupt_flag()?;
     let mut sim = CoSimulation::new();
     let controller = o.one("controller").ok_or("run needs --controller")?;
     let plant = o.one("plant").ok_or("run needs --plant")?;
@@ -177,6 +192,29 @@ fn run(args: &[String]) -> Result<ExitCode, String> {
     if o.has("jacobi") {
         sim.order(Order::Jacobi);
     }
+    let speed_factor = o
+        .one("speed-factor")
+        .map(|v| {
+            v.parse::<f64>()
+                .map_err(|_| format!("--speed-factor: \"{v}\" is not a number"))
+        })
+        .transpose()?;
+    let realtime = (o.has("realtime") || speed_factor.is_some()).then(|| RealTime {
+        speed_factor: speed_factor.unwrap_or(1.0),
+        log_overruns: o.has("log-overruns"),
+    });
+    sim.realtime(realtime);
+    sim.cancel_flag(interrupted);
+    if let Some(realtime) = realtime {
+        realtime
+            .check()
+            .map_err(|e| format!("--speed-factor: {e}"))?;
+        eprintln!(
+            "cosim: real time x{} to t = {} s; Ctrl-C stops the run and writes what it has",
+            realtime.speed_factor,
+            sim.effective_stop()
+        );
+    }
     let started = Instant::now();
     let result = sim.run().map_err(|e| e.to_string())?;
     let elapsed = started.elapsed();
@@ -184,6 +222,7 @@ fn run(args: &[String]) -> Result<ExitCode, String> {
         StopReason::StopTime => "stop time".to_string(),
         StopReason::Condition(c) => format!("{c} became true"),
         StopReason::Terminated(i) => format!("{i} asked to terminate"),
+        StopReason::Interrupted => "interrupted".to_string(),
     };
     println!(
         "{} steps of {} s to t = {} s ({why}), {:.3} s wall time",
@@ -192,6 +231,9 @@ fn run(args: &[String]) -> Result<ExitCode, String> {
         result.final_time(),
         elapsed.as_secs_f64()
     );
+    if let Some(report) = &result.realtime {
+        println!("{report}");
+    }
     if let Some(out) = o.one("out") {
         let out = PathBuf::from(out);
         result.write_csv(&out).map_err(|e| e.to_string())?;
@@ -202,7 +244,26 @@ fn run(args: &[String]) -> Result<ExitCode, String> {
             result.rows()
         );
     }
+    if result.stop_reason == StopReason::Interrupted {
+        println!("interrupted at t = {} s", result.final_time());
+        return Ok(ExitCode::from(EXIT_INTERRUPTED));
+    }
     Ok(ExitCode::SUCCESS)
+}
+
+/// A flag that SIGINT, SIGTERM and SIGHUP set (the `ctrlc` crate's `termination` feature);
+/// the run loop checks it before each step. A second signal exits at once, for an FMU that
+/// hangs in a step (whatever the run had is then lost).
+fn interrupt_flag() -> Result<Arc<AtomicBool>, String> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let seen = Arc::clone(&flag);
+    ctrlc::set_handler(move || {
+        if seen.swap(true, Ordering::AcqRel) {
+            std::process::exit(i32::from(EXIT_INTERRUPTED));
+        }
+    })
+    .map_err(|e| format!("cannot install the Ctrl-C handler: {e}"))?;
+    Ok(flag)
 }
 
 fn check(args: &[String]) -> Result<ExitCode, String> {

@@ -22,12 +22,21 @@
 //!    communication point at or past the stop time, or where the stop condition (a Boolean
 //!    variable) is true after a step, or when an instance reports fmi2Terminated.
 //! 6. fmi2Terminate for every instance; instances are freed when dropped.
+//!
+//! With [`CoSimulation::realtime`], each step is paced to the wall clock by a
+//! [`Pacer`] (see [`crate::pacing`]): after step k the loop waits until
+//! T_0 + (k + 1) h / speed_factor and counts the steps that end after that deadline. With
+//! [`CoSimulation::cancel_flag`], the loop checks the flag before each step (and during each
+//! wait) and, when it is set, ends the run as in 6 with [`StopReason::Interrupted`] and the
+//! rows up to the last completed step.
 
 mod path;
 mod result;
 mod values;
 
 use std::collections::HashMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 pub use path::{Connection, VariablePath, parse_assignment};
 pub use result::{SimulationResult, StopReason, TIME_COLUMN};
@@ -36,6 +45,7 @@ use crate::error::{CoSimError, FmuError};
 use crate::loader::{Fmu, Instance, StepStatus};
 use crate::logging::LogOptions;
 use crate::model_description::{BaseType, Causality, ScalarVariable};
+use crate::pacing::{Clock, Pacer, RealTime, WallClock};
 use values::Values;
 
 /// How instances are stepped in one communication step.
@@ -85,6 +95,8 @@ pub struct CoSimulation {
     until: Option<StopCondition>,
     recording: Recording,
     log_options: LogOptions,
+    realtime: Option<RealTime>,
+    cancel: Option<Arc<AtomicBool>>,
 }
 
 impl Default for CoSimulation {
@@ -108,6 +120,8 @@ impl CoSimulation {
             until: None,
             recording: Recording::AllOutputs,
             log_options: LogOptions::default(),
+            realtime: None,
+            cancel: None,
         }
     }
 
@@ -201,6 +215,21 @@ impl CoSimulation {
         self
     }
 
+    /// Paces the step loop to the wall clock (see [`crate::pacing`]); `None` (the default)
+    /// runs as fast as possible.
+    pub fn realtime(&mut self, realtime: Option<RealTime>) -> &mut Self {
+        self.realtime = realtime;
+        self
+    }
+
+    /// A flag that, once true, ends the run cleanly before the next step (or during a
+    /// real-time wait) with [`StopReason::Interrupted`]: instances are terminated and the
+    /// result holds the rows up to the last completed step. A signal handler sets it.
+    pub fn cancel_flag(&mut self, flag: Arc<AtomicBool>) -> &mut Self {
+        self.cancel = Some(flag);
+        self
+    }
+
     /// The communication step this set-up will use, s.
     pub fn effective_step(&self) -> f64 {
         self.step_size.unwrap_or_else(|| {
@@ -252,11 +281,25 @@ impl CoSimulation {
         Ok(all)
     }
 
-    /// Runs the co-simulation with fresh instances.
+    /// Runs the co-simulation with fresh instances (paced by the [`WallClock`] if
+    /// [`CoSimulation::realtime`] is set).
     pub fn run(&self) -> Result<SimulationResult, CoSimError> {
+        self.run_with_clock(WallClock::new())
+    }
+
+    /// [`CoSimulation::run`] with real-time pacing (if set) by another clock.
+    pub fn run_with_clock<C: Clock>(&self, clock: C) -> Result<SimulationResult, CoSimError> {
+        let pacer = match self.realtime {
+            Some(realtime) => Some(Pacer::new(
+                clock,
+                self.effective_step(),
+                realtime.speed_factor,
+            )?),
+            None => None,
+        };
         let mut run = Run::prepare(self)?;
         run.initialize(self)?;
-        run.simulate(self)
+        run.simulate(self, pacer)
     }
 }
 
@@ -536,7 +579,11 @@ impl Run {
     }
 
     /// Steps 4 to 6 of the module doc.
-    fn simulate(&mut self, sim: &CoSimulation) -> Result<SimulationResult, CoSimError> {
+    fn simulate<C: Clock>(
+        &mut self,
+        sim: &CoSimulation,
+        mut pacer: Option<Pacer<C>>,
+    ) -> Result<SimulationResult, CoSimError> {
         let step = sim.effective_step();
         if !(step.is_finite() && step > 0.0) {
             return Err(CoSimError::BadStep(step));
@@ -551,7 +598,16 @@ impl Run {
             usize::try_from(steps).unwrap_or(0).saturating_add(1),
         );
         self.record(&mut result, sim.start_time);
+        let cancel = sim.cancel.as_deref();
+        let cancelled = || cancel.is_some_and(|c| c.load(Ordering::Acquire));
+        if let Some(pacer) = &mut pacer {
+            pacer.restart();
+        }
         for k in 0..steps {
+            if cancelled() {
+                result.stop_reason = StopReason::Interrupted;
+                break;
+            }
             let time = sim.start_time + k as f64 * step;
             let mut terminated_by = None;
             match sim.order {
@@ -583,6 +639,19 @@ impl Run {
             }
             let next = sim.start_time + (k + 1) as f64 * step;
             self.record(&mut result, next);
+            if let Some(pacer) = &mut pacer {
+                // A cancelled wait ends early; the check before the next step (if any) stops
+                // the run, after the stop condition and fmi2Terminated had their say.
+                let (overrun, _wait) = pacer.step_done(k, cancel);
+                if let Some(overrun) = overrun
+                    && sim.realtime.is_some_and(|r| r.log_overruns)
+                {
+                    eprintln!(
+                        "realtime: overrun: step {k} (to t = {next:.6} s) ended {:.3} ms after its deadline",
+                        overrun.lateness.as_secs_f64() * 1e3
+                    );
+                }
+            }
             if let Some(member) = terminated_by {
                 result.stop_reason =
                     StopReason::Terminated(self.instances[member].name().to_string());
@@ -595,6 +664,7 @@ impl Run {
                 break;
             }
         }
+        result.realtime = pacer.map(|p| p.report());
         for instance in &mut self.instances {
             instance.terminate()?;
         }

@@ -3,6 +3,7 @@
 use std::path::Path;
 
 use crate::error::CoSimError;
+use crate::pacing::PacingReport;
 
 /// Why a run ended.
 #[derive(Clone, Debug, PartialEq)]
@@ -13,6 +14,9 @@ pub enum StopReason {
     Condition(String),
     /// An instance (by name) reported fmi2Terminated from fmi2DoStep.
     Terminated(String),
+    /// The cancellation flag ([`crate::CoSimulation::cancel_flag`]) was set: the result
+    /// holds the rows up to the last completed step.
+    Interrupted,
 }
 
 /// Rows of recorded values: column 0 is the time (s), then one column per recorded variable
@@ -23,6 +27,8 @@ pub struct SimulationResult {
     /// Row-major, `columns.len()` values a row.
     data: Vec<f64>,
     pub stop_reason: StopReason,
+    /// The pacer's report, when the run was paced ([`crate::CoSimulation::realtime`]).
+    pub realtime: Option<PacingReport>,
 }
 
 /// The name of the time column.
@@ -38,6 +44,7 @@ impl SimulationResult {
             columns,
             data: Vec::with_capacity(width * capacity_rows),
             stop_reason: StopReason::StopTime,
+            realtime: None,
         }
     }
 

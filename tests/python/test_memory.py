@@ -1,0 +1,113 @@
+"""Memory and long-run checks of the FMUs through the C driver (tests/memcheck/driver.c,
+run by tests/memcheck/run.sh): valgrind memcheck over 100 instantiate-initialize-simulate-free
+cycles, no heap or RSS growth between 1e5 and 1e6 steps, and 10^7 steps of FirstOrder without
+drift of the FMU's time. See docs/robustness.md.
+
+The memcheck tests are skipped only when valgrind is absent (.ci/run installs the Debian
+package "valgrind"); everything else needs gcc and python3 only.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from conftest import REPO_ROOT, dist_dir
+
+RUN_SH = REPO_ROOT / "tests" / "memcheck" / "run.sh"
+FMUS = ["FirstOrder", "CiscreaAuv", "SmrcController"]
+REQUIRED = {"FirstOrder"}
+# Bounds of the checks, as in run.sh (docs/robustness.md).
+LONGRUN_STEPS = 10_000_000
+LONGRUN_STEP_S = 1e-3
+
+
+def fmu_path(name: str) -> pathlib.Path:
+    path = dist_dir() / f"{name}.fmu"
+    if not path.is_file():
+        message = f"{path} does not exist (build the FMUs into {dist_dir()})"
+        if name in REQUIRED:
+            pytest.fail(message)
+        pytest.skip(message)
+    return path
+
+
+def run(mode: str, fmu: pathlib.Path, tmp_path: pathlib.Path, **env) -> str:
+    environment = dict(os.environ, WORK_DIR=str(tmp_path), **env)
+    done = subprocess.run(
+        ["bash", str(RUN_SH), mode, str(fmu)],
+        capture_output=True,
+        text=True,
+        env=environment,
+        timeout=600,
+    )
+    output = done.stdout + done.stderr
+    assert done.returncode == 0, f"run.sh {mode} {fmu.name} failed:\n{output[-4000:]}"
+    return output
+
+
+needs_valgrind = pytest.mark.skipif(
+    shutil.which("valgrind") is None,
+    reason="valgrind is not installed (Debian: apt-get install valgrind)",
+)
+
+
+@needs_valgrind
+@pytest.mark.parametrize("name", FMUS)
+def test_memcheck_100_cycles(name, tmp_path):
+    out = run("memcheck", fmu_path(name), tmp_path)
+    assert f"memcheck {name}: PASS" in out
+    assert "cycles: 100 cycles of 100 steps" in out
+    assert re.search(r"ERROR SUMMARY: 0 errors", out), out
+    assert re.search(r"definitely lost: 0 bytes in 0 blocks", out), out
+    assert re.search(r"indirectly lost: 0 bytes in 0 blocks", out), out
+
+
+@needs_valgrind
+@pytest.mark.xfail(
+    strict=True,
+    reason="known: fmi-export's process-wide table cache (crates/fmi-export/src/table.rs, "
+    "table_of: Box::leak'ed ModelTable in a static HashMap) is definitely lost when the "
+    "importer dlcloses the library; reported to the lead (docs/robustness.md)",
+)
+@pytest.mark.parametrize("name", ["FirstOrder"])
+def test_memcheck_after_dlclose(name, tmp_path):
+    out = run("memcheck-unload", fmu_path(name), tmp_path)
+    assert f"memcheck {name}: PASS" in out
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_no_memory_growth_over_1e6_steps(name, tmp_path):
+    out = run("growth", fmu_path(name), tmp_path)
+    m = re.search(r"growth: heap in use (\d+) B after 100000 steps, (\d+) B after 1000000 "
+                  r"steps \(([+-]\d+) B\); RSS (\d+) KiB, (\d+) KiB \(([+-]\d+) KiB\)", out)
+    assert m, out
+    heap_growth_b, rss_growth_kib = int(m.group(3)), int(m.group(6))
+    # The success path of fmi2DoStep/fmi2GetReal/fmi2SetReal allocates nothing
+    # (docs/fmi-layer.md); a leak of even one small block per step would be > 9e5 * 16 B.
+    assert heap_growth_b <= 4096
+    assert rss_growth_kib <= 1024
+
+
+def test_long_run_no_time_drift(tmp_path):
+    """10^7 steps of 1 ms (a few seconds for FirstOrder): every step with
+    currentCommunicationPoint = k * h accepted, and fmi2LastSuccessfulTime = 10^4 s within
+    4 ulps. The exact sum of 10^7 doubles 0.001 is 10^4 + 2.1e-13 s, which rounds to 10^4."""
+    path = fmu_path("FirstOrder")
+    out = run("longrun", path, tmp_path, LONGRUN_STEPS=str(LONGRUN_STEPS))
+    m = re.search(r"longrun: (\d+) steps of \S+ s, (\d+) refused; fmi2LastSuccessfulTime = "
+                  r"(\S+) s, expected (\S+) s: (\S+) ulps", out)
+    assert m, out
+    assert int(m.group(1)) == LONGRUN_STEPS
+    assert int(m.group(2)) == 0
+    final = float(m.group(3))
+    expected = LONGRUN_STEPS * LONGRUN_STEP_S
+    assert expected == 1e4
+    assert abs(final - expected) <= 4 * math.ulp(expected)
+

@@ -32,6 +32,7 @@ pub struct Comparison {
 }
 
 /// Time of `calls` calls of `f`, ns per call.
+#[inline(never)]
 pub fn time_per_call(calls: usize, f: &mut impl FnMut()) -> f64 {
     let start = Instant::now();
     for _ in 0..calls {
@@ -68,7 +69,32 @@ pub fn median(values: &mut [f64]) -> f64 {
     }
 }
 
-/// Subject against baseline, interleaved over `rounds` rounds (see the module doc).
+/// Runs `f` with the stack moved down by `slot` * 16 bytes (slot 0 to 7), so that the
+/// rounds of a comparison sample eight placements of the callee's stack frames relative to
+/// cache lines: the plant step's time depends on it (docs/performance.md, "Memory
+/// placement").
+pub fn on_shifted_stack<R>(slot: usize, f: impl FnOnce() -> R) -> R {
+    fn shifted<const BYTES: usize, R>(f: impl FnOnce() -> R) -> R {
+        let padding = [0u8; BYTES];
+        black_box(&padding);
+        let result = f();
+        black_box(&padding);
+        result
+    }
+    match slot % 8 {
+        0 => shifted::<16, R>(f),
+        1 => shifted::<32, R>(f),
+        2 => shifted::<48, R>(f),
+        3 => shifted::<64, R>(f),
+        4 => shifted::<80, R>(f),
+        5 => shifted::<96, R>(f),
+        6 => shifted::<112, R>(f),
+        _ => shifted::<128, R>(f),
+    }
+}
+
+/// Subject against baseline, interleaved over `rounds` rounds (see the module doc); round r
+/// runs both on the stack shifted by slot r mod 8 ([`on_shifted_stack`]).
 pub fn interleaved(
     rounds: usize,
     mut subject: impl FnMut(),
@@ -80,12 +106,17 @@ pub fn interleaved(
     let mut baseline_ns = Vec::with_capacity(rounds);
     let mut ratios = Vec::with_capacity(rounds);
     for round in 0..rounds {
+        let slot = round / 2;
+        let mut subject_time =
+            || on_shifted_stack(slot, || time_per_call(subject_batch, &mut subject));
+        let mut baseline_time =
+            || on_shifted_stack(slot, || time_per_call(baseline_batch, &mut baseline));
         let (s, b) = if round % 2 == 0 {
-            let s = time_per_call(subject_batch, &mut subject);
-            (s, time_per_call(baseline_batch, &mut baseline))
+            let s = subject_time();
+            (s, baseline_time())
         } else {
-            let b = time_per_call(baseline_batch, &mut baseline);
-            (time_per_call(subject_batch, &mut subject), b)
+            let b = baseline_time();
+            (subject_time(), b)
         };
         subject_ns.push(s);
         baseline_ns.push(b);

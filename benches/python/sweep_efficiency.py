@@ -9,6 +9,7 @@ Usage: sweep_efficiency.py SWEEP_BINARY [MISSIONS] [REPEATS]
 from __future__ import annotations
 
 import filecmp
+import resource
 import statistics
 import subprocess
 import sys
@@ -20,7 +21,13 @@ import bench_common
 TARGET_AT_LEAST = 0.9
 
 
-def run(binary: str, missions: int, jobs: int, out: str) -> float:
+def children_cpu_s() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def run(binary: str, missions: int, jobs: int, out: str) -> tuple[float, float]:
+    """(wall time, CPU time) of one sweep, s."""
     command = [
         binary,
         "--config", str(bench_common.REPO_ROOT / "sweeps" / "default.toml"),
@@ -29,9 +36,10 @@ def run(binary: str, missions: int, jobs: int, out: str) -> float:
         "--jobs", str(jobs),
         "--no-progress",
     ]
+    cpu = children_cpu_s()
     start = time.perf_counter()
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, children_cpu_s() - cpu
 
 
 def main() -> int:
@@ -42,10 +50,12 @@ def main() -> int:
     missions = int(sys.argv[2]) if len(sys.argv) > 2 else 1000
     repeats = int(sys.argv[3]) if len(sys.argv) > 3 else 2
     with tempfile.TemporaryDirectory() as one, tempfile.TemporaryDirectory() as two:
-        t1, t2 = [], []
+        t1, t2, c1, c2 = [], [], [], []
         for _ in range(repeats):
-            t1.append(run(binary, missions, 1, one))
-            t2.append(run(binary, missions, 2, two))
+            for jobs, (walls, cpus), out in ((1, (t1, c1), one), (2, (t2, c2), two)):
+                wall, cpu = run(binary, missions, jobs, out)
+                walls.append(wall)
+                cpus.append(cpu)
         same = filecmp.cmp(f"{one}/missions.csv", f"{two}/missions.csv", shallow=False)
     if not same:
         print("--jobs 1 and --jobs 2 wrote different rows", file=sys.stderr)
@@ -63,6 +73,24 @@ def main() -> int:
             "figure": t1_s / (2.0 * t2_s),
             "figure_unit": "efficiency T1/(2 T2)",
             "target": {"at_least": TARGET_AT_LEAST},
+        }
+    )
+    # The CPU time the two runs used: equal when the parallel run does no extra work (no
+    # contention between the workers); a wall-time efficiency below 1 with equal CPU times
+    # means the second core was not free (other processes on the machine).
+    cpu1, cpu2 = statistics.median(c1), statistics.median(c2)
+    bench_common.report(
+        {
+            "key": "sweep_cpu_overhead",
+            "subject": "CPU time of --jobs 2",
+            "subject_value": cpu2,
+            "subject_unit": "s",
+            "baseline": "CPU time of --jobs 1",
+            "baseline_value": cpu1,
+            "baseline_unit": "s",
+            "figure": cpu2 / cpu1,
+            "figure_unit": "x",
+            "target": None,
         }
     )
     return 0

@@ -25,6 +25,7 @@ ORDER = [
     "mission_master",
     "mission_fmpy",
     "sweep_efficiency",
+    "sweep_cpu_overhead",
     "mission_master_vs_native",
     "mission_fmpy_vs_master",
 ]

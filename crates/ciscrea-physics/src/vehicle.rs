@@ -255,14 +255,21 @@ mod tests {
                     internal_step_s: dt
                 }
             );
-            assert_eq!(vehicle, before, "a refused step of {step_s} s changed the state");
+            assert_eq!(
+                vehicle, before,
+                "a refused step of {step_s} s changed the state"
+            );
         }
         let message = StepError::TooManySubSteps {
             step_s: 1e9,
             internal_step_s: dt,
         }
         .to_string();
-        for part in ["1000000000 s", "1e11 internal RK4 sub-steps of 0.01 s", "1000000"] {
+        for part in [
+            "1000000000 s",
+            "1e11 internal RK4 sub-steps of 0.01 s",
+            "1000000",
+        ] {
             assert!(message.contains(part), "{part:?} not in {message:?}");
         }
         // Still usable after the refusals.

@@ -357,10 +357,10 @@ impl<M: FmuModel> Instance<M> {
                 ));
             }
         }
-        if let Some(limit) = self.model.step_limit() {
-            if !limit.allows(step_size) {
-                return self.refuse(&step_limit_refusal(time, step_size, &limit));
-            }
+        if let Some(limit) = self.model.step_limit()
+            && !limit.allows(step_size)
+        {
+            return self.refuse(&step_limit_refusal(time, step_size, &limit));
         }
         let request = StepRequest {
             time,
@@ -551,11 +551,18 @@ mod tests {
         let above = f64::from_bits(2.0_f64.to_bits() + 1);
         for h in [above, 1e9, 1e300] {
             assert_eq!(inst.do_step(0.0, h), fmi2Error, "step of {h} s");
-            assert_eq!(inst.layer.state, State::StepComplete, "a refusal, not an error");
+            assert_eq!(
+                inst.layer.state,
+                State::StepComplete,
+                "a refusal, not an error"
+            );
             assert_eq!(inst.layer.clock.time(), 0.0);
             assert_eq!(inst.layer.clock.steps(), 0);
         }
-        assert!(inst.model.requests.is_empty(), "refused steps reach no model");
+        assert!(
+            inst.model.requests.is_empty(),
+            "refused steps reach no model"
+        );
         // Still usable: the longest step, then a short one.
         assert_eq!(inst.do_step(0.0, 2.0), fmi2OK);
         assert_eq!(inst.do_step(2.0, 0.1), fmi2OK);

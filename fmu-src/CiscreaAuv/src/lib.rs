@@ -6,11 +6,11 @@
 
 pub mod variables;
 
-use ciscrea_physics::params::{PARAMS, ParamKind};
+use ciscrea_physics::params::{MAX_SUB_STEPS_PER_STEP, PARAMS, ParamKind};
 use ciscrea_physics::{Vehicle, VehicleParams};
 use fmu_model::{
     DefaultExperiment, FmuModel, InstantiationContext, Log, ModelError, ModelInfo, ModelResult,
-    StepOutcome, StepRequest, ValueReference, Variable,
+    StepLimit, StepOutcome, StepRequest, ValueReference, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -171,6 +171,18 @@ impl FmuModel for CiscreaAuv {
             );
         }
         Ok(())
+    }
+
+    /// At most `MAX_SUB_STEPS_PER_STEP` (10^6) internal RK4 sub-steps per fmi2DoStep: 10^4 s
+    /// at the default internal step of 0.01 s (`docs/plant.md`, "Integration"). The layer
+    /// refuses a longer step before the vehicle sees it.
+    fn step_limit(&self) -> Option<StepLimit> {
+        Some(StepLimit {
+            unit_s: self.vehicle.params().internal_step_s,
+            max_units: MAX_SUB_STEPS_PER_STEP,
+            unit_name: "internal RK4 sub-steps",
+            unit_parameter: "internal_step",
+        })
     }
 
     fn do_step(&mut self, request: &StepRequest, _log: &mut dyn Log) -> ModelResult<StepOutcome> {

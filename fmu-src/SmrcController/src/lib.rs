@@ -6,8 +6,10 @@
 //! Sampling (see `docs/smrc.md`, "The FMU"): sample instants are t_k = t_start + k T_s,
 //! computed as a product (no accumulated sum). At fmi2DoStep(t, h), every instant in
 //! [t, t + h) is computed from the inputs set for t; the outputs are held until the next
-//! instant. The outputs have no direct feedthrough: the master reads, after the controller's
-//! step, the command to apply to the plant over the same interval.
+//! instant. At most [`MAX_SAMPLES_PER_STEP`] instants are computed in one step: a longer step
+//! is refused (fmi2Error, nothing changed). The outputs have no direct feedthrough: the master
+//! reads, after the controller's step, the command to apply to the plant over the same
+//! interval.
 #![deny(unsafe_code)]
 
 pub mod variables;
@@ -16,7 +18,7 @@ use std::path::PathBuf;
 
 use fmu_model::{
     DefaultExperiment, Experiment, FmuModel, InstantiationContext, Log, ModelError, ModelInfo,
-    ModelResult, StepOutcome, StepRequest, ValueReference, Variable,
+    ModelResult, StepLimit, StepOutcome, StepRequest, ValueReference, Variable,
 };
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -31,6 +33,13 @@ pub const DOCUMENTATION: &str = include_str!("../documentation.md");
 /// Instants within this fraction of T_s of a step's end belong to the next step (absorbs the
 /// rounding of t = k h in the master), 1.
 const INSTANT_TOLERANCE: f64 = 1e-6;
+
+/// Most sample instants one fmi2DoStep computes. Every instant updates lambda and the
+/// reference filter, so none can be skipped: a longer step is refused instead (by the layer,
+/// through [`FmuModel::step_limit`], before anything is computed). Chosen (assumed) so that no
+/// legitimate use meets it: 10^6 samples are 10^5 s of simulated time at the default 0.1 s
+/// sample period, and about 0.2 s of CPU time in a release build (`docs/smrc.md`, "The FMU").
+pub const MAX_SAMPLES_PER_STEP: u64 = 1_000_000;
 
 /// The sample file shipped in `resources/`, so that `path = "file:paths/benchmark.txt"`
 /// works out of the box.
@@ -260,6 +269,17 @@ impl FmuModel for SmrcController {
         Ok(())
     }
 
+    /// At most [`MAX_SAMPLES_PER_STEP`] sample instants per fmi2DoStep: the layer refuses a
+    /// step longer than that many sample periods before [`FmuModel::do_step`] runs.
+    fn step_limit(&self) -> Option<StepLimit> {
+        Some(StepLimit {
+            unit_s: self.params.sample_period_s,
+            max_units: MAX_SAMPLES_PER_STEP,
+            unit_name: "sample instants",
+            unit_parameter: "sample_period",
+        })
+    }
+
     fn do_step(&mut self, request: &StepRequest, log: &mut dyn Log) -> ModelResult<StepOutcome> {
         let controller = self
             .controller
@@ -268,6 +288,19 @@ impl FmuModel for SmrcController {
         let period = self.params.sample_period_s;
         let step_end = request.time + request.step_size - self.start_time_s;
         let instant = |k: u64| k as f64 * period;
+        // The instants k with k T_s < step_end - tolerance, less those already computed. The
+        // layer's step limit keeps this within MAX_SAMPLES_PER_STEP (+ 1 for an instant on
+        // the step's start within the tolerance); checked here too, before any work, so that
+        // the model is bounded on its own (a direct caller of do_step).
+        let pending = (step_end / period - INSTANT_TOLERANCE).ceil() - self.next_sample as f64;
+        if pending > (MAX_SAMPLES_PER_STEP + 1) as f64 {
+            return Err(ModelError::error(format!(
+                "a communication step of {} s at t = {} s needs {pending:e} sample instants of \
+                 {period} s (sample_period), more than the {MAX_SAMPLES_PER_STEP} one step may \
+                 compute; nothing was computed",
+                request.step_size, request.time
+            )));
+        }
         let mut outcome = StepOutcome::OK;
         let mut computed = 0u32;
         while instant(self.next_sample) < step_end - INSTANT_TOLERANCE * period {

@@ -3,12 +3,14 @@
 
 Each sequence is a random series of calls of all 34 exported fmi2 functions, in whatever
 state the instances happen to be in, with random and hostile arguments: value references in
-and out of range and of the wrong type, NaN, infinities, huge, tiny, zero and negative steps,
-wrong communication points, NULL where a careless caller would pass it (component, value
-arrays with n > 0, the callbacks struct, the logger, GUID, instance name, FMU state
-pointers), impossible lengths, misaligned arrays, serialized states truncated, bit-flipped,
-re-checksummed after corruption or from another FMU, live states of another FMU, and strings
-with odd content (printf conversions, invalid UTF-8, 64 KiB).
+and out of range and of the wrong type, NaN, infinities, tiny values (5e-324, 1e-300) and
+each variable's bounds and their neighbouring doubles (so parameters such as sample_period or
+internal_step at absurd sizes), huge, tiny, zero and negative steps, wrong communication
+points, NULL where a careless caller would pass it (component, value arrays with n > 0, the
+callbacks struct, the logger, GUID, instance name, FMU state pointers), impossible lengths,
+misaligned arrays, serialized states truncated, bit-flipped, re-checksummed after corruption
+or from another FMU, live states of another FMU, and strings with odd content (printf
+conversions, invalid UTF-8, 64 KiB).
 
 What is checked (see docs/robustness.md):
 - no crash: every batch of sequences runs in a child process; a child killed by a signal
@@ -69,9 +71,15 @@ KEPT_DETAILS = 20  # findings of each kind kept with full details
 # size and that bound would be the caller's undefined behaviour; it is not tried.)
 IMPOSSIBLE_LENGTHS = (1 << 63, (1 << 64) - 1)
 
-# Huge communication steps, s. 1e3 s is 10^5 internal steps of the plant (tens of ms); 1e9 s
-# and 1e300 s have no bounded answer unless the FMU refuses them.
+# Huge communication steps, s. 1e3 s is 10^5 internal steps of the plant (tens of ms) and
+# 1e4 s its longest step (10^6 sub-steps of 0.01 s); 1e9 s and 1e300 s have no bounded answer
+# unless the FMU refuses them (its step limit) or solves the step in closed form (FirstOrder).
 HUGE_STEPS_S = (1e3, 1e4, 1e9, 1e300)
+
+# Tiny positive Reals, for parameters whose size sets the work of a step (sample_period,
+# internal_step, tau) and for divisors: the smallest subnormal, a tiny normal, the smallest
+# normal, 1 ps. Each variable's own bounds and their neighbours are tried too (real_value).
+TINY_REALS = (5e-324, 1e-300, 2.2250738585072014e-308, 1e-12)
 
 # Strings with odd content (instance names, string values, resource locations).
 ODD_STRINGS = (
@@ -211,11 +219,9 @@ PHASE_AFTER_OK = {
 class Context:
     """What a worker process sets up once: the FMU, a foreign FMU, reference states."""
 
-    def __init__(self, info: F.FmuInfo, other: F.FmuInfo | None, seed: int,
-                 max_step_s: float = INF):
+    def __init__(self, info: F.FmuInfo, other: F.FmuInfo | None, seed: int):
         self.info = info
         self.seed = seed
-        self.max_step_s = max_step_s
         self.lib = F.Library(info.library)
         self.sink = LogSink()
         self.calloc = F.libc_function("calloc")
@@ -398,9 +404,10 @@ class Sequence:
         return out
 
     def real_value(self, vr: int) -> float:
+        """A value for fmi2SetReal: in range (mostly), tiny or at a bound, or absurd."""
         var = self.ctx.vars_by_vr.get(("Real", vr))
         r = self.rng.random()
-        if var is not None and r < 0.6:
+        if var is not None and r < 0.5:
             lo = var.min if var.min is not None and math.isfinite(var.min) else -10.0
             hi = var.max if var.max is not None and math.isfinite(var.max) else 10.0
             if lo > hi:
@@ -408,10 +415,21 @@ class Sequence:
             if var.min is not None and var.min > 0 and hi > 10 * var.min:
                 hi = 10.0 * max(var.min, 1e-3)
             return self.rng.uniform(lo, hi)
-        return self.rng.choice([NAN, INF, -INF, 1e308, -1e308, 0.0, -0.0, 5e-324, -1.0,
+        if r < 0.7:
+            return self.rng.choice(TINY_REALS + (-5e-324,) + self.bounds(var))
+        return self.rng.choice([NAN, INF, -INF, 1e308, -1e308, 0.0, -0.0, -1.0,
                                 1e9, -1e9, 1.5,
                                 (var.min - 1.0) if var is not None and var.min is not None else -1e6,
                                 (var.max + 1.0) if var is not None and var.max is not None else 1e6])
+
+    @staticmethod
+    def bounds(var) -> tuple[float, ...]:
+        """A variable's min and max and the doubles next to them (inside and outside)."""
+        out: tuple[float, ...] = ()
+        for bound in (var.min, var.max) if var is not None else ():
+            if bound is not None and math.isfinite(bound):
+                out += (bound, math.nextafter(bound, -INF), math.nextafter(bound, INF))
+        return out
 
     def int_value(self, vr: int) -> int:
         var = self.ctx.vars_by_vr.get(("Integer", vr))
@@ -817,8 +835,6 @@ class Sequence:
             h = rng.choice([1e-300, 5e-324, 1e-12])
         elif r < 0.81:
             h = rng.choice(HUGE_STEPS_S)
-            if h > self.ctx.max_step_s:
-                h = self.ctx.max_step_s
         else:
             h = rng.choice([0.0, -0.0, -h0, -1e300, NAN, INF, -INF])
         t = self.fmu_time(inst) if (inst is not None and (self.good or rng.random() < 0.8)) else None
@@ -963,7 +979,7 @@ def worker(args) -> int:
     info = F.unpack_existing(pathlib.Path(args.unzip_dir), pathlib.Path(args.fmu))
     other = (F.unpack_existing(pathlib.Path(args.other_unzip_dir), pathlib.Path(args.other_fmu))
              if args.other_fmu else None)
-    ctx = Context(info, other, args.seed, args.max_step_size)
+    ctx = Context(info, other, args.seed)
     out = sys.stdout
     for index in range(args.start, args.start + args.count):
         out.write(json.dumps({"start": index}) + "\n")
@@ -1061,10 +1077,9 @@ class Summary:
 
 
 def run_batch(script: pathlib.Path, fmu, other, seed: int, start: int, count: int,
-              timeout_s: float, max_step_s: float, summary: Summary) -> int:
+              timeout_s: float, summary: Summary) -> int:
     """Runs sequences [start, start+count) in one child; returns the next index to run."""
     cmd = [sys.executable, str(script), "--worker", "--seed", str(seed),
-           "--max-step-size", repr(max_step_s),
            "--start", str(start), "--count", str(count),
            "--fmu", str(fmu.fmu_path), "--unzip-dir", str(fmu.unzip_dir)]
     if other is not None:
@@ -1122,8 +1137,7 @@ def fuzz_fmu(fmu, other, args) -> Summary:
     index = 0
     while index < args.sequences:
         count = min(args.batch, args.sequences - index)
-        index = run_batch(script, fmu, other, args.seed, index, count, args.timeout,
-                          args.max_step_size, summary)
+        index = run_batch(script, fmu, other, args.seed, index, count, args.timeout, summary)
     summary.elapsed_s = time.monotonic() - t0
     return summary
 
@@ -1150,7 +1164,7 @@ def print_summary(s: Summary, out=sys.stdout):
 
 
 def replay(fmu, other, args) -> int:
-    ctx = Context(fmu, other, args.seed, args.max_step_size)
+    ctx = Context(fmu, other, args.seed)
     ctx.sink.verbose = True
     seq = Sequence(ctx, args.replay, verbose=True)
     print(f"{fmu.identifier} sequence {args.replay} (seed {args.seed}):")
@@ -1168,9 +1182,6 @@ def main(argv=None) -> int:
     p.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT_S,
                    help="seconds after which a sequence counts as a hang")
     p.add_argument("--json", type=pathlib.Path, help="write the full summary here")
-    p.add_argument("--max-step-size", type=float, default=INF,
-                   help="replace drawn communication steps larger than this (s); only to "
-                        "look past a known hang on huge steps, the default tries them all")
     p.add_argument("--replay", type=int, help="run this one sequence in-process, verbosely")
     # worker mode (internal)
     p.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)

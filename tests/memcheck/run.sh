@@ -3,14 +3,14 @@
 #
 #   tests/memcheck/run.sh memcheck [FMU...]  100 instantiate-initialize-simulate-free cycles of
 #                                            each FMU under valgrind memcheck: 0 errors, 0 bytes
-#                                            definitely lost
+#                                            definitely, indirectly or possibly lost
 #   tests/memcheck/run.sh memcheck-unload [FMU...]  the same, with the library dlclosed before
 #                                            exit as an importer may do (fmpy does)
 #   tests/memcheck/run.sh growth   [FMU...]  heap and RSS after 1e5 and after 1e6 steps
 #   tests/memcheck/run.sh threads  [FMU...]  8 instances in 8 threads = each run alone, bit for bit
 #   tests/memcheck/run.sh longrun  [FMU...]  STEPS (default 1e7) steps of 1 ms of FirstOrder:
 #                                            every step accepted, final time STEPS * 1 ms +- 4 ulps
-#   tests/memcheck/run.sh all      [FMU...]  memcheck, growth, threads and longrun
+#   tests/memcheck/run.sh all      [FMU...]  memcheck, memcheck-unload, growth, threads and longrun
 #
 # Environment: LONGRUN_STEPS (default 10000000), MEMCHECK_CYCLES (100), MEMCHECK_STEPS (100),
 # GROWTH_STEPS1 / GROWTH_STEPS2 (1e5 / 1e6), THREADS (8), THREAD_STEPS (2000), WORK_DIR (a
@@ -46,6 +46,9 @@ cycles="${MEMCHECK_CYCLES:-100}"
 cycle_steps="${MEMCHECK_STEPS:-100}"
 growth1="${GROWTH_STEPS1:-100000}"
 growth2="${GROWTH_STEPS2:-1000000}"
+# Leak kinds that fail memcheck: every kind but "still reachable" (libstd's thread info and
+# panic count, which glibc frees only at thread exit).
+lost_kinds=definite,indirect,possible
 max_heap_growth_b=4096      # the success path allocates nothing: any growth is a leak
 max_rss_growth_kib=1024     # page-level noise of the allocator, far below a leak of 1e6 steps
 threads="${THREADS:-8}"
@@ -78,6 +81,31 @@ EOF
 }
 
 failures=0
+# valgrind memcheck of the driver's cycles; $1 = kept (library loaded until exit) or unload
+# (dlclosed before exit). Uses run_one's locals id, guid, dir, lib, in, out, h, panic_arg.
+memcheck_one() {
+    local log="$work/$id.valgrind-$1.txt" unload=() what="library kept loaded"
+    if [[ "$1" == unload ]]; then
+        unload=(env DRIVER_DLCLOSE=1)
+        what="library dlclosed before exit"
+    fi
+    echo "== memcheck $id: $cycles cycles of $cycle_steps steps of $h s ($what)"
+    if "${unload[@]}" valgrind --leak-check=full --errors-for-leak-kinds="$lost_kinds" \
+        --show-leak-kinds="$lost_kinds" --keep-debuginfo=yes --error-exitcode=1 \
+        --log-file="$log" "$driver" cycles "$lib" "$guid" "$dir/resources" "$cycles" \
+        "$cycle_steps" "$h" "$in" "$out" "${panic_arg[@]}" \
+        && grep -q "ERROR SUMMARY: 0 errors" "$log" \
+        && ! grep -E "(definitely|indirectly|possibly) lost: [1-9]" "$log" >/dev/null; then
+        echo "memcheck $id: PASS ($what)"
+    else
+        echo "memcheck $id: FAIL ($what)"
+        sed -n -E '/(definitely|indirectly|possibly) lost in/,/^==[0-9]*== $/p' "$log" | head -60
+        failures=$((failures + 1))
+    fi
+    grep -E "total heap usage|All heap blocks were freed|definitely lost:|indirectly lost:|possibly lost:|still reachable:|ERROR SUMMARY" \
+        "$log" | sed -E "s/^==[0-9]+== +/  valgrind: /" || true
+}
+
 run_one() {
     local fmu="$1" dir id guid in out h panic lib
     dir="$work/$(basename "$fmu" .fmu)"
@@ -88,26 +116,11 @@ run_one() {
     local panic_arg=()
     [[ "$panic" != "-1" ]] && panic_arg=("$panic")
 
-    if [[ "$mode" == memcheck || "$mode" == memcheck-unload || "$mode" == all ]]; then
-        local log="$work/$id.valgrind.txt" unload=() what="library kept loaded"
-        if [[ "$mode" == memcheck-unload ]]; then
-            unload=(env DRIVER_DLCLOSE=1)
-            what="library dlclosed before exit"
-        fi
-        echo "== memcheck $id: $cycles cycles of $cycle_steps steps of $h s ($what)"
-        if "${unload[@]}" valgrind --leak-check=full --errors-for-leak-kinds=definite \
-            --show-leak-kinds=definite --keep-debuginfo=yes --error-exitcode=1 \
-            --log-file="$log" "$driver" cycles "$lib" "$guid" "$dir/resources" "$cycles" \
-            "$cycle_steps" "$h" "$in" "$out" "${panic_arg[@]}" \
-            && grep -q "ERROR SUMMARY: 0 errors" "$log" \
-            && ! grep -E "definitely lost: [1-9]" "$log" >/dev/null; then
-            echo "memcheck $id: PASS"
-        else
-            echo "memcheck $id: FAIL"; sed -n '/definitely lost in/,/^==[0-9]*== $/p' "$log" | head -60
-            failures=$((failures + 1))
-        fi
-        grep -E "total heap usage|definitely lost:|indirectly lost:|possibly lost:|still reachable:|ERROR SUMMARY" \
-            "$log" | sed -E "s/^==[0-9]+== +/  valgrind: /" || true
+    if [[ "$mode" == memcheck || "$mode" == all ]]; then
+        memcheck_one kept
+    fi
+    if [[ "$mode" == memcheck-unload || "$mode" == all ]]; then
+        memcheck_one unload
     fi
     if [[ "$mode" == growth || "$mode" == all ]]; then
         echo "== growth $id: $growth1 vs $growth2 steps of $h s"

@@ -1,7 +1,8 @@
 """Memory and long-run checks of the FMUs through the C driver (tests/memcheck/driver.c,
 run by tests/memcheck/run.sh): valgrind memcheck over 100 instantiate-initialize-simulate-free
-cycles, no heap or RSS growth between 1e5 and 1e6 steps, and 10^7 steps of FirstOrder without
-drift of the FMU's time. See docs/robustness.md.
+cycles, with the library kept loaded and with it dlclosed before exit; no heap or RSS growth
+between 1e5 and 1e6 steps; 10^7 steps of FirstOrder without drift of the FMU's time. See
+docs/robustness.md.
 
 The memcheck tests are skipped only when valgrind is absent (.ci/run installs the Debian
 package "valgrind"); everything else needs gcc and python3 only.
@@ -52,6 +53,19 @@ def run(mode: str, fmu: pathlib.Path, tmp_path: pathlib.Path, **env) -> str:
     return output
 
 
+def assert_nothing_lost(out: str) -> None:
+    """valgrind found no error and no block definitely, indirectly or possibly lost; blocks
+    still reachable at exit (libstd's thread info and panic count) are allowed."""
+    assert re.search(r"ERROR SUMMARY: 0 errors", out), out
+    if "All heap blocks were freed -- no leaks are possible" in out:
+        # valgrind's summary when nothing at all is left: then allocs == frees.
+        m = re.search(r"total heap usage: ([\d,]+) allocs, ([\d,]+) frees", out)
+        assert m and m.group(1) == m.group(2), out
+        return
+    for kind in ("definitely", "indirectly", "possibly"):
+        assert re.search(rf"{kind} lost: 0 bytes in 0 blocks", out), out
+
+
 needs_valgrind = pytest.mark.skipif(
     shutil.which("valgrind") is None,
     reason="valgrind is not installed (Debian: apt-get install valgrind)",
@@ -63,23 +77,22 @@ needs_valgrind = pytest.mark.skipif(
 def test_memcheck_100_cycles(name, tmp_path):
     out = run("memcheck", fmu_path(name), tmp_path)
     assert f"memcheck {name}: PASS" in out
+    assert "library kept loaded" in out
     assert "cycles: 100 cycles of 100 steps" in out
-    assert re.search(r"ERROR SUMMARY: 0 errors", out), out
-    assert re.search(r"definitely lost: 0 bytes in 0 blocks", out), out
-    assert re.search(r"indirectly lost: 0 bytes in 0 blocks", out), out
+    assert_nothing_lost(out)
 
 
 @needs_valgrind
-@pytest.mark.xfail(
-    strict=True,
-    reason="known: fmi-export's process-wide table cache (crates/fmi-export/src/table.rs, "
-    "table_of: Box::leak'ed ModelTable in a static HashMap) is definitely lost when the "
-    "importer dlcloses the library; reported to the lead (docs/robustness.md)",
-)
-@pytest.mark.parametrize("name", ["FirstOrder"])
+@pytest.mark.parametrize("name", FMUS)
 def test_memcheck_after_dlclose(name, tmp_path):
+    """The same cycles with the library dlclosed before exit, as fmpy does: every block the
+    FMU allocated must have been freed by then (each instance owns its variable table; there
+    is no process-wide cache left behind), so nothing is lost in any of valgrind's kinds."""
     out = run("memcheck-unload", fmu_path(name), tmp_path)
     assert f"memcheck {name}: PASS" in out
+    assert "library dlclosed before exit" in out
+    assert "cycles: 100 cycles of 100 steps" in out
+    assert_nothing_lost(out)
 
 
 @pytest.mark.parametrize("name", FMUS)

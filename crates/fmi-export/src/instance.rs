@@ -72,16 +72,30 @@ impl Default for LayerState {
 /// [`StepLimit`]: names the step, the unit of work and its size, the limit and what to do.
 pub fn step_limit_refusal(time: f64, step_size: f64, limit: &StepLimit) -> String {
     format!(
-        "fmi2DoStep: a communication step of {step_size} s from {time} s needs {:e} {} of {} s \
-         ({}), more than the {} this FMU computes in one call: its longest step is {} s. Take \
-         shorter steps; nothing was computed and the instance is still in stepComplete",
+        "fmi2DoStep: a communication step of {} s from {} s needs {:e} {} of {} s ({}), more \
+         than the {} this FMU computes in one call: its longest step is {} s. Take shorter \
+         steps; nothing was computed and the instance is still in stepComplete",
+        readable(step_size),
+        readable(time),
         step_size / limit.unit_s,
         limit.unit_name,
-        limit.unit_s,
+        readable(limit.unit_s),
         limit.unit_parameter,
         limit.max_units,
-        limit.max_step_size_s()
+        readable(limit.max_step_size_s())
     )
+}
+
+/// A number for a message: plain decimals in the everyday range, exponent form outside it
+/// (so that 1e300 s is not printed with 301 digits, nor 5e-324 with 324).
+fn readable(x: f64) -> String {
+    const PLAIN_MIN: f64 = 1e-4;
+    const PLAIN_MAX: f64 = 1e15;
+    if x == 0.0 || !x.is_finite() || (PLAIN_MIN..PLAIN_MAX).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
 }
 
 /// An instance of model `M`.
@@ -582,6 +596,8 @@ mod tests {
         ] {
             assert!(message.contains(part), "{part:?} not in {message:?}");
         }
+        let message = step_limit_refusal(0.0, 1e300, &LIMIT);
+        assert!(message.contains("step of 1e300 s"), "{message}");
     }
 
     #[test]

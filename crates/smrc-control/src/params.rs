@@ -28,6 +28,10 @@ pub struct ControllerParams {
 
 /// T_s, s: the Ciscrea's 10 Hz loop.
 pub const DEFAULT_SAMPLE_PERIOD_S: f64 = 0.1;
+/// The shortest T_s accepted, s: a 10 kHz loop, far faster than any vehicle's onboard
+/// controller. Shorter periods are refused at initialization, where they are set, rather
+/// than by every step that would then need an absurd number of samples.
+pub const MIN_SAMPLE_PERIOD_S: f64 = 1e-4;
 /// e_max, m: the bound of smrc.md's rough check.
 pub const DEFAULT_E_MAX_M: f64 = 0.25;
 /// speed_nominal, m/s: about the vehicle's top surge speed (1.029 m/s, paper Table 1).
@@ -106,8 +110,8 @@ impl ControllerParams {
             (
                 "sample_period",
                 self.sample_period_s,
-                self.sample_period_s > 0.0,
-                positive,
+                self.sample_period_s >= MIN_SAMPLE_PERIOD_S,
+                "finite and >= 1e-4 s (MIN_SAMPLE_PERIOD_S, a 10 kHz loop)",
             ),
             ("e_max", s.e_max_m, s.e_max_m > 0.0, positive),
             (

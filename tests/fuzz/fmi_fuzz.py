@@ -298,7 +298,9 @@ class Sequence:
         self.rng = random.Random(f"{ctx.seed}/{ctx.info.identifier}/{index}")
         self.verbose = verbose
         self.instances: list[Instance] = []
-        self.states: list[int] = []  # live FMU states of this FMU (pointers)
+        # Live FMU states, with the instance that made them (docs/fmi-layer.md: a state
+        # belongs to its instance, is accepted only there, and is freed with it).
+        self.states: list[tuple[Instance, int]] = []
         self.blobs: list[bytes] = list(ctx.own_blobs)
         self.next_env = 100
         self.calls = 0
@@ -525,6 +527,8 @@ class Sequence:
         self.digest.update(b"free;")
         if inst is not None:
             self.instances.remove(inst)
+            # fmi2FreeInstance freed the states it made.
+            self.states = [(owner, p) for owner, p in self.states if owner is not inst]
 
     def act_set_debug_logging(self):
         inst, c = self.component()
@@ -635,11 +639,16 @@ class Sequence:
                   f"vr={vrs} ({vr_desc}) n={n} value={shown} ({val_desc})",
                   expect=F.ERROR if (c is None or vr_bad or val_bad) else None)
 
-    def state_arg(self):
-        """(pointer, description, must-refuse) for an fmi2FMUstate argument."""
+    def state_arg(self, inst):
+        """(pointer, description, must-refuse) for an fmi2FMUstate argument of a call on
+        `inst`: its own states are valid, any other instance's are not."""
         r = self.rng.random()
-        if self.states and (r < 0.6 or self.good):
-            return self.rng.choice(self.states), "own state", False
+        own = [p for owner, p in self.states if owner is inst]
+        others = [p for owner, p in self.states if owner is not inst]
+        if own and (r < 0.6 or self.good):
+            return self.rng.choice(own), "own state", False
+        if r < 0.65 and others:
+            return self.rng.choice(others), "state of another instance", True
         if r < 0.7:
             return None, "NULL", True
         if r < 0.8 and self.ctx.foreign_state:
@@ -654,18 +663,18 @@ class Sequence:
         if r < 0.06:
             self.call("fmi2GetFMUstate", inst, (c, None), "FMUstate*=NULL", expect=F.ERROR)
             return
-        existing, desc, bad = (None, "new", False) if r < 0.6 else self.state_arg()
+        existing, desc, bad = (None, "new", False) if r < 0.6 else self.state_arg(inst)
         slot = c_void_p(existing)
         status, _ = self.call("fmi2GetFMUstate", inst, (c, addressof(slot)), f"*FMUstate={desc}",
                               expect=F.ERROR if (c is None or (bad and existing)) else None)
         if status == F.OK and existing is None and slot.value:
-            self.states.append(slot.value)
+            self.states.append((inst, slot.value))
         elif existing is not None and slot.value != existing:
             self.finding("oracle", "fmi2GetFMUstate", f"changed *FMUstate ({desc})", status)
 
     def act_set_fmu_state(self):
         inst, c = self.component()
-        state, desc, bad = self.state_arg()
+        state, desc, bad = self.state_arg(inst)
         self.call("fmi2SetFMUstate", inst, (c, state), f"FMUstate={desc}",
                   expect=F.ERROR if (c is None or bad) else None)
 
@@ -674,18 +683,18 @@ class Sequence:
         if self.rng.random() < 0.06:
             self.call("fmi2FreeFMUstate", inst, (c, None), "FMUstate*=NULL", expect=F.ERROR)
             return
-        state, desc, bad = self.state_arg()
+        state, desc, bad = self.state_arg(inst)
         slot = c_void_p(state)
         status, _ = self.call("fmi2FreeFMUstate", inst, (c, addressof(slot)), f"*FMUstate={desc}",
                               expect=F.ERROR if (c is None or (bad and state)) else None)
         if status == F.OK and state is not None and not bad:
             if slot.value:
                 self.finding("oracle", "fmi2FreeFMUstate", "fmi2OK but *FMUstate not NULL", status)
-            self.states.remove(state)
+            self.states.remove((inst, state))
 
     def act_serialized_size(self):
         inst, c = self.component()
-        state, desc, bad = self.state_arg()
+        state, desc, bad = self.state_arg(inst)
         size = c_size_t(0)
         null_size = self.rng.random() < 0.08
         self.call("fmi2SerializedFMUstateSize", inst,
@@ -695,7 +704,7 @@ class Sequence:
 
     def act_serialize(self):
         inst, c = self.component()
-        state, desc, bad = self.state_arg()
+        state, desc, bad = self.state_arg(inst)
         needed = 0
         if not bad and inst is not None:
             size = c_size_t(0)
@@ -786,13 +795,13 @@ class Sequence:
             self.call("fmi2DeSerializeFMUstate", inst, (c, ptr, size, None),
                       f"{desc}, FMUstate*=NULL", expect=F.ERROR)
             return
-        existing, sdesc, sbad = (None, "new", False) if r < 0.7 else self.state_arg()
+        existing, sdesc, sbad = (None, "new", False) if r < 0.7 else self.state_arg(inst)
         slot = c_void_p(existing)
         status, _ = self.call("fmi2DeSerializeFMUstate", inst, (c, ptr, size, addressof(slot)),
                               f"{desc}, *FMUstate={sdesc}",
                               expect=F.ERROR if (c is None or bad or (sbad and existing)) else None)
         if status == F.OK and existing is None and slot.value:
-            self.states.append(slot.value)
+            self.states.append((inst, slot.value))
 
     def act_unsupported(self):
         inst, c = self.component()
@@ -937,20 +946,15 @@ class Sequence:
         self.cleanup()
 
     def cleanup(self):
-        """Frees every state and instance (recorded like any call)."""
-        if self.states:
-            functions = self.ctx.functions(env=self.next_env)
-            helper = Instance(None, self.next_env, True, functions)
-            ptr, _ = self.call("fmi2Instantiate", None,
-                               (b"cleanup", F.CO_SIMULATION, self.info.guid.encode(), None,
-                                addressof(functions), 0, 0), "cleanup")
-            helper.ptr = ptr
-            for state in list(self.states):
-                slot = c_void_p(state)
-                self.call("fmi2FreeFMUstate", helper, (ptr, addressof(slot)), "cleanup",
-                          expect=F.OK)
-            self.states.clear()
-            self.call("fmi2FreeInstance", helper, (ptr,), "cleanup")
+        """Frees every state through the instance that made it, then every instance
+        (recorded like any call)."""
+        for owner, state in list(self.states):
+            if owner.phase == "fatal":
+                continue  # only fmi2FreeInstance is allowed there, and it frees the states
+            slot = c_void_p(state)
+            self.call("fmi2FreeFMUstate", owner, (owner.ptr, addressof(slot)), "cleanup",
+                      expect=F.OK)
+        self.states.clear()
         for inst in list(self.instances):
             self.call("fmi2FreeInstance", inst, (inst.ptr,), "cleanup")
         self.instances.clear()

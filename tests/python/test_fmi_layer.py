@@ -949,9 +949,39 @@ def test_a_state_of_another_fmu_is_refused(first_order, unpacked_fmu, instances,
     ):
         inst.log.clear()
         assert inst.call(call, *args) == fmi2Error, call
-        assert inst.log.has(fmi2Error, "not made by this FMU"), call
+        assert inst.log.has(fmi2Error, "not made by this instance"), call
     status, _ = inst.deserialize(data)
     assert status == fmi2Error
     assert inst.log.has(fmi2Error, "GUID", other_fmu.guid)
     assert inst.step(0.0, 0.01) == fmi2OK
     assert other.free_state(foreign) == fmi2OK
+
+
+def test_a_state_belongs_to_its_instance(fmu, instances):
+    """A state of another instance of the same FMU is refused by every state function
+    (docs/fmi-layer.md: a state belongs to one instance, which frees what is left in
+    fmi2FreeInstance); its serialized form continues in the other instance."""
+    h = step_size(fmu)
+    a = instances(fmu)
+    a.initialize()
+    drive_inputs(a)
+    run(a, 0.0, h, STEPS_BEFORE_STATE)
+    status, state = a.get_state()
+    assert status == fmi2OK
+    data = a.serialize(state)
+    b = instances(fmu)
+    b.initialize()
+    for call, args in (
+        ("fmi2SetFMUstate", (state,)),
+        ("fmi2SerializedFMUstateSize", (state, byref(c_size_t()))),
+        ("fmi2FreeFMUstate", (byref(state),)),
+    ):
+        b.log.clear()
+        assert b.call(call, *args) == fmi2Error, call
+        assert b.log.has(fmi2Error, "not made by this instance"), call
+    status, copy = b.deserialize(data)
+    assert status == fmi2OK, b.log.records
+    assert b.set_state(copy) == fmi2OK
+    assert outputs(b) == outputs(a)
+    # a is freed with its state still alive: fmi2FreeInstance frees it (valgrind's
+    # memcheck cycles check that nothing is lost).

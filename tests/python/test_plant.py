@@ -19,7 +19,7 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from plant_reference import Params, Plant
+from plant_reference import GRAVITY, MASS_KG, Params, Plant
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 # The shared convention of conftest.py: $FMU_DIST or <repo>/dist; $CISCREA_AUV_FMU overrides.
@@ -117,14 +117,20 @@ BG = (0.005, -0.004, 0.02)
 BUOYANCY_FACTOR = 1.005
 
 
+# Thruster 1 is over-driven (commands up to 1.3), so that the plant's saturation is in the
+# comparison too; the others stay in [-1, 1] and cross the dead zone.
+OVERDRIVE = [1.3, 1.0, 1.0, 1.0, 1.0, 1.0]
+
+
 def manoeuvre_commands(k):
     return [
-        math.sin(0.9 * k + 1.7 * i) * (0.6 + 0.4 * math.cos(0.3 * k + i)) for i in range(6)
+        OVERDRIVE[i] * math.sin(0.9 * k + 1.7 * i) * (0.6 + 0.4 * math.cos(0.3 * k + i))
+        for i in range(6)
     ]
 
 
 def manoeuvre_parameters():
-    weight = 15.56 * 9.81
+    weight = MASS_KG * GRAVITY
     return {
         "bg_x": BG[0],
         "bg_y": BG[1],
@@ -151,7 +157,7 @@ def test_manoeuvre_agrees_with_the_independent_reference(fmu):
     outputs = np.array(outputs)
 
     reference = Plant(
-        Params(bg=BG, buoyancy=BUOYANCY_FACTOR * 15.56 * 9.81)
+        Params(bg=BG, buoyancy=BUOYANCY_FACTOR * MASS_KG * GRAVITY)
     ).simulate(
         eta0=[0, 0, 0, 0, 0, 0.3],
         segments=[(k, k + 1, manoeuvre_commands(k)) for k in range(MANOEUVRE_SECONDS)],
@@ -173,8 +179,17 @@ def test_manoeuvre_agrees_with_the_independent_reference(fmu):
         f"(vehicle travelled up to {travel:.2f} m, roll/pitch up to {roll_pitch:.3f} rad)"
     )
     assert travel > 1.0 and roll_pitch > 0.01, "the manoeuvre must move in every sense"
+    # What the issue asks of the manoeuvre: every thruster varies, the dead zone and the
+    # saturation are both crossed.
+    commands = np.array([manoeuvre_commands(k) for k in range(MANOEUVRE_SECONDS)])
+    thrust_spread = np.ptp(reference[:, 12:], axis=0)
+    assert np.all(thrust_spread > 1.0), thrust_spread
+    assert np.any(np.abs(commands) <= Params().dead_zone), "no command in the dead zone"
+    assert np.any(np.abs(commands) > 1.0), "no command beyond saturation"
     assert position_error < 1e-3
     assert angle_error < 1e-3
+    assert velocity_error < 1e-5
+    assert thrust_error < 1e-3
 
 
 def run_piecewise(fmu, step, seconds=20):

@@ -228,7 +228,8 @@ fn the_allocation_columns_are_axis_and_moment() {
     assert!((axis_1 - Vector3::new(h, -h, 0.0)).norm() < 1e-15);
     assert!((layout.poses[4].axis() - Vector3::new(0.0, 0.0, 1.0)).norm() < 1e-15);
     let b = layout.allocation_matrix();
-    // Thruster 5 at +0.15 m starboard pushing down rolls to port: K = y F_z = +0.15.
+    // Thruster 5 at +0.15 m starboard pushing down (along +z) puts the starboard side
+    // down, a positive roll: K = y F_z = +0.15.
     assert!((b[(3, 4)] - 0.15).abs() < 1e-15);
     assert!((b[(3, 5)] + 0.15).abs() < 1e-15);
 }

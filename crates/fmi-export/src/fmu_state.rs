@@ -1,11 +1,10 @@
 //! FMU states and their serialized form (spec 2.1.8, "Getting and Setting the Complete FMU
 //! State").
 //!
-//! An FMU state is a boxed [`SavedState`]: a [`StateHeader`] (a tag and the fingerprint of
-//! the FMU's GUID), a clone of the model and the layer's own state (FSM state, clock with its
-//! compensation term and step count, experiment, terminate flag). `#[repr(C)]` puts the header
-//! first for every model type, so a state pointer can be checked before it is used as a
-//! state of this model: a state of another FMU in the same process is refused, not misread.
+//! An FMU state is a boxed [`SavedState`]: a clone of the model and the layer's own state
+//! (FSM state, clock with its compensation term and step count, experiment, terminate flag).
+//! The instance that made it keeps it in its [`crate::saved_states::SavedStates`], which is
+//! what makes a pointer of another instance or FMU, or a freed one, refused, not misread.
 //!
 //! Serialized form (all integers little-endian):
 //!
@@ -29,9 +28,6 @@ use fmu_model::FmuModel;
 
 use crate::instance::LayerState;
 
-/// Tag of a live FMU state of this layer.
-pub const STATE_TAG: u64 = u64::from_le_bytes(*b"fmiXstat");
-
 /// Magic of a serialized FMU state.
 pub const MAGIC: [u8; 8] = *b"FMI2RsSt";
 
@@ -39,38 +35,19 @@ pub const MAGIC: [u8; 8] = *b"FMI2RsSt";
 /// new one.
 pub const FORMAT_VERSION: u32 = 1;
 
-/// The first bytes of every FMU state of this layer.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StateHeader {
-    pub tag: u64,
-    pub guid_fingerprint: u64,
-}
-
 /// An FMU state (what an `fmi2FMUstate` points to).
-#[repr(C)]
 pub struct SavedState<M> {
-    pub header: StateHeader,
     pub model: M,
     pub layer: LayerState,
 }
 
-/// FNV-1a, 64 bits (Fowler, Noll, Vo): fingerprint of GUIDs and checksum of payloads.
+/// FNV-1a, 64 bits (Fowler, Noll, Vo): the checksum of serialized payloads.
 pub fn fnv1a(bytes: &[u8]) -> u64 {
     const OFFSET_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
     const PRIME: u64 = 0x0000_0100_0000_01b3;
     bytes.iter().fold(OFFSET_BASIS, |hash, &b| {
         (hash ^ u64::from(b)).wrapping_mul(PRIME)
     })
-}
-
-impl StateHeader {
-    pub fn for_guid(guid: &str) -> Self {
-        StateHeader {
-            tag: STATE_TAG,
-            guid_fingerprint: fnv1a(guid.as_bytes()),
-        }
-    }
 }
 
 fn options() -> impl Options {
@@ -268,11 +245,5 @@ mod tests {
         // Published FNV-1a 64 test vectors (the empty string and "a").
         assert_eq!(fnv1a(b""), 0xcbf2_9ce4_8422_2325);
         assert_eq!(fnv1a(b"a"), 0xaf63_dc4c_8601_ec8c);
-    }
-
-    #[test]
-    fn header_is_first_for_any_model_type() {
-        assert_eq!(std::mem::offset_of!(SavedState<u8>, header), 0);
-        assert_eq!(std::mem::offset_of!(SavedState<[f64; 100]>, header), 0);
     }
 }

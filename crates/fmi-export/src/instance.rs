@@ -14,6 +14,7 @@ use crate::clock::Clock;
 use crate::fsm::State;
 use crate::logging::{LOG_CALLS, LOG_EVENTS, Logger, ModelLog};
 use crate::resource_uri::{self, ResourceLocation};
+use crate::saved_states::SavedStates;
 use crate::table::ModelTable;
 
 /// The experiment of fmi2SetupExperiment (or the default when it was not called: start at
@@ -110,6 +111,8 @@ pub struct Instance<M: FmuModel> {
     pub strings: Vec<CString>,
     /// Previous values of a fmi2SetReal batch, to undo it if the model refuses an entry.
     pub undo_real: Vec<f64>,
+    /// The FMU states this instance handed out and the importer has not freed.
+    pub saved_states: SavedStates<M>,
 }
 
 /// What fmi2Instantiate passes, checked for NULL and UTF-8 already.
@@ -200,6 +203,7 @@ impl<M: FmuModel> Instance<M> {
             layer: LayerState::new(),
             strings: Vec::new(),
             undo_real: Vec::new(),
+            saved_states: SavedStates::default(),
         }))
     }
 

@@ -17,16 +17,17 @@
 //! - [`values`]: value references, types, causality per state, NaN, ranges, clamping;
 //! - [`clock`]: the drift-free FMU time and the tolerance on `currentCommunicationPoint`;
 //! - [`fmu_state`]: FMU states and their serialized form;
+//! - [`saved_states`]: the FMU states an instance handed out (freed with it);
 //! - [`table`]: the variables by value reference, what may be set when, the GUID;
 //! - [`logging`]: the logger callback and the log categories;
 //! - [`resource_uri`]: the `file:` URI of the resources folder;
 //! - [`status`]: fmi2Get*Status and the functions the capability flags rule out.
 //!
-//! Only [`shims`], [`ffi`] and the logger call in [`logging`] use `unsafe`; every other
+//! Only [`shims`], [`ffi`], [`saved_states`] and the logger call in [`logging`] use `unsafe`; every other
 //! module is safe Rust. The layer keeps no process-wide state at all: each instance builds and
 //! owns its variable table, GUID and log categories ([`table`], [`logging`]) in
-//! fmi2Instantiate, and fmi2FreeInstance releases them, so nothing outlives the instances
-//! when an importer dlcloses the library.
+//! fmi2Instantiate, and fmi2FreeInstance releases them, FMU states the importer did not free
+//! included, so nothing outlives the instances when an importer dlcloses the library.
 //!
 //! The capability flags this layer implements, for the modelDescription.xml writer:
 //! [`CAPABILITIES`].
@@ -43,6 +44,8 @@ pub mod instance;
 #[allow(unsafe_code)]
 pub mod logging;
 pub mod resource_uri;
+#[allow(unsafe_code)]
+pub mod saved_states;
 #[allow(unsafe_code)]
 pub mod shims;
 pub mod status;

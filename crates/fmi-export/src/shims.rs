@@ -26,10 +26,11 @@ use fmi2::{
 use fmu_model::FmuModel;
 
 use crate::ffi::{self, PointerError};
-use crate::fmu_state::{self, SavedState, StateHeader};
+use crate::fmu_state::{self, SavedState};
 use crate::fsm::{self, Function, State};
 use crate::instance::{Instance, InstantiateRequest};
 use crate::logging::{Categories, LOG_CALLS, LOG_EVENTS, Logger};
+use crate::saved_states::SavedStates;
 use crate::table::ModelTable;
 use crate::{status, values};
 
@@ -500,33 +501,19 @@ pub unsafe fn set_string<M: FmuModel>(
     }
 }
 
-/// The FMU state behind `state`, if it is one of this model's.
-///
-/// # Safety
-/// `state` is NULL or a pointer from [`get_fmu_state`] / [`de_serialize_fmu_state`] of some
-/// FMU built with this layer, not yet freed.
-unsafe fn saved_state<'a, M: FmuModel>(
-    inst: &Instance<M>,
+/// The FMU state behind `state`, if it is one this instance made and has not freed.
+fn saved_state<M: FmuModel>(
+    states: &mut SavedStates<M>,
     state: fmi2FMUstate,
-) -> Result<&'a mut SavedState<M>, String> {
+) -> Result<&mut SavedState<M>, String> {
     if state.is_null() {
         return Err("the FMU state is NULL".to_string());
     }
-    let header_ptr = state.cast::<StateHeader>();
-    if !header_ptr.is_aligned() {
-        return Err("the FMU state pointer is misaligned: not a state of this FMU".to_string());
-    }
-    // SAFETY: every state of this layer starts with a StateHeader (#[repr(C)], first
-    // field), whatever its model type; the caller promises a state of this layer.
-    let header = unsafe { *header_ptr };
-    if header != StateHeader::for_guid(&inst.table.guid) {
-        return Err(format!(
-            "the FMU state was not made by this FMU ({}, GUID {})",
-            inst.table.info.model_identifier, inst.table.guid
-        ));
-    }
-    // SAFETY: tag and GUID fingerprint say it is a SavedState<M> of this FMU.
-    Ok(unsafe { &mut *state.cast::<SavedState<M>>() })
+    states.get(state).ok_or_else(|| {
+        "the FMU state was not made by this instance (fmi2GetFMUstate or \
+         fmi2DeSerializeFMUstate), or was freed already"
+            .to_string()
+    })
 }
 
 /// `fmi2GetFMUstate` (spec 2.1.8): a new state if `*FMUstate` is NULL, else the given one
@@ -546,14 +533,12 @@ pub unsafe fn get_fmu_state<M: FmuModel>(
                 Err(e) => return bad_pointer(inst, function, "FMUstate", 1, e),
             };
             if slot.is_null() {
-                let saved = Box::new(SavedState {
-                    header: StateHeader::for_guid(&inst.table.guid),
+                *slot = inst.saved_states.add(SavedState {
                     model: inst.model.clone(),
                     layer: inst.layer,
                 });
-                *slot = Box::into_raw(saved).cast::<c_void>();
             } else {
-                match saved_state::<M>(inst, *slot) {
+                match saved_state(&mut inst.saved_states, *slot) {
                     Ok(saved) => {
                         saved.model = inst.model.clone();
                         saved.layer = inst.layer;
@@ -574,7 +559,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(
 pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: fmi2FMUstate) -> fmi2Status {
     unsafe {
         call::<M>(c, Function::SetFMUstate, |inst| {
-            match saved_state::<M>(inst, fmu_state) {
+            match saved_state(&mut inst.saved_states, fmu_state) {
                 Ok(saved) => {
                     inst.model = saved.model.clone();
                     inst.layer = saved.layer;
@@ -612,17 +597,14 @@ pub unsafe fn free_fmu_state<M: FmuModel>(
             if slot.is_null() {
                 return fmi2OK;
             }
-            let state = *slot;
-            match saved_state::<M>(inst, state) {
-                Ok(saved) => {
-                    saved.header.tag = 0; // a stale pointer is no longer taken for a state
-                    // SAFETY: the state came from Box::into_raw in this module; `*slot` is
-                    // set to NULL so the importer does not free it twice.
-                    drop(Box::from_raw(state.cast::<SavedState<M>>()));
-                    *slot = std::ptr::null_mut();
-                    fmi2OK
-                }
-                Err(message) => inst.refuse(&format!("fmi2FreeFMUstate: {message}")),
+            if inst.saved_states.free(*slot) {
+                *slot = std::ptr::null_mut();
+                fmi2OK
+            } else {
+                let message = saved_state(&mut inst.saved_states, *slot)
+                    .err()
+                    .unwrap_or_default();
+                inst.refuse(&format!("fmi2FreeFMUstate: {message}"))
             }
         })
     }
@@ -644,7 +626,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
                 Ok(size) => size,
                 Err(e) => return bad_pointer(inst, function, "size", 1, e),
             };
-            let payload = saved_state::<M>(inst, fmu_state)
+            let payload = saved_state(&mut inst.saved_states, fmu_state)
                 .and_then(|saved| fmu_state::encode_payload(&saved.layer, &saved.model));
             match payload {
                 Ok(payload) => {
@@ -675,7 +657,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
                 Ok(out) => out,
                 Err(e) => return bad_pointer(inst, function, "serializedState[]", size, e),
             };
-            let framed = saved_state::<M>(inst, fmu_state)
+            let framed = saved_state(&mut inst.saved_states, fmu_state)
                 .and_then(|saved| fmu_state::encode_payload(&saved.layer, &saved.model))
                 .and_then(|payload| fmu_state::frame_into(&inst.table.guid, &payload, out));
             match framed {
@@ -722,14 +704,9 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
                 Err(message) => return inst.refuse(&format!("fmi2DeSerializeFMUstate: {message}")),
             };
             if slot.is_null() {
-                let saved = Box::new(SavedState {
-                    header: StateHeader::for_guid(&inst.table.guid),
-                    model,
-                    layer,
-                });
-                *slot = Box::into_raw(saved).cast::<c_void>();
+                *slot = inst.saved_states.add(SavedState { model, layer });
             } else {
-                match saved_state::<M>(inst, *slot) {
+                match saved_state(&mut inst.saved_states, *slot) {
                     Ok(saved) => {
                         saved.model = model;
                         saved.layer = layer;

@@ -10,9 +10,9 @@ use crate::variable::{ValueReference, Variable};
 /// How bad a model's refusal is, as an FMI status.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Severity {
-    /// fmi2Error: the call failed; the instance keeps its previous state and stays usable
-    /// through fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance (and, for value calls, as if
-    /// the call had not been made).
+    /// fmi2Error: the call failed. A value call (fmi2Set*) acts as if it had not been made
+    /// and the instance stays usable; any other call moves the instance to the FMI error
+    /// state, from which fmi2Reset, fmi2SetFMUstate or fmi2FreeInstance lead on.
     Error,
     /// fmi2Fatal: the instance can not be used any more.
     Fatal,

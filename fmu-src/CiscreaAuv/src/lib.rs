@@ -75,7 +75,9 @@ impl FmuModel for CiscreaAuv {
                 start_time: 0.0,
                 stop_time: 60.0,
                 tolerance: None,
-                step_size: 0.01,
+                // The communication step the default internal step was chosen for
+                // (docs/plant.md, convergence study).
+                step_size: ciscrea_physics::params::DEFAULT_INTERNAL_STEP_S,
             },
             log_categories: &[],
             needs_resources: false,

@@ -246,6 +246,19 @@ impl FmuModel for SmrcController {
         let controller =
             Controller::new(self.params, path).map_err(|e| ModelError::error(e.to_string()))?;
         self.path_length_m = controller.path().length_m();
+        let smrc = &self.params.smrc;
+        if smrc.enabled && smrc.switch_amplitude_m_s < smrc.speed_nominal_m_s {
+            // smrc.md, step 2: with W < speed_nominal the switching can slow the reference
+            // but never stop it, so the bound may be lost on a tight curve.
+            log.warning(
+                "logStatusWarning",
+                &format!(
+                    "switch_amplitude = {} m/s is below speed_nominal = {} m/s: SMRC can not \
+                     stop the reference (W >= speed_nominal is needed to hold the bound)",
+                    smrc.switch_amplitude_m_s, smrc.speed_nominal_m_s
+                ),
+            );
+        }
         if log.enabled("logEvents") {
             log.info(
                 "logEvents",

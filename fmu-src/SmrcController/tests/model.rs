@@ -244,3 +244,25 @@ fn a_serialized_state_continues_bit_for_bit() {
         );
     }
 }
+
+#[test]
+fn a_switch_amplitude_below_speed_nominal_is_warned_about() {
+    // smrc.md, step 2: W >= speed_nominal, or the switching can not stop the reference.
+    let mut log = TestLog::default();
+    let mut m = SmrcController::instantiate(&context(None)).unwrap();
+    m.set_real(SPEED_NOMINAL, 1.0).unwrap();
+    m.set_real(SWITCH_AMPLITUDE, 0.5).unwrap();
+    m.exit_initialization(&mut log).unwrap();
+    assert!(
+        log.warnings
+            .iter()
+            .any(|w| w.contains("switch_amplitude = 0.5") && w.contains("speed_nominal = 1")),
+        "{:?}",
+        log.warnings
+    );
+
+    let mut quiet = TestLog::default();
+    let mut m = SmrcController::instantiate(&context(None)).unwrap();
+    m.exit_initialization(&mut quiet).unwrap();
+    assert!(quiet.warnings.is_empty(), "{:?}", quiet.warnings);
+}

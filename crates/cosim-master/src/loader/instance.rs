@@ -25,7 +25,8 @@ pub enum StepStatus {
 }
 
 /// A saved FMU state (fmi2GetFMUstate, spec 2.1.8); free it with
-/// [`Instance::free_fmu_state`] (the FMU frees what is left in fmi2FreeInstance).
+/// [`Instance::free_fmu_state`] (spec 2.1.5: the FMU frees what is left in
+/// fmi2FreeInstance, as this project's FMUs do).
 #[derive(Debug)]
 pub struct FmuState {
     pointer: fmi2::fmi2FMUstate,
@@ -423,7 +424,10 @@ impl Instance {
     /// fmi2SetFMUstate (spec 2.1.8).
     pub fn set_fmu_state(&mut self, state: &FmuState) -> Result<(), FmuError> {
         self.alive("fmi2SetFMUstate")?;
-        let Some(set) = self.fmu.functions.set_fmu_state else {
+        let (true, Some(set)) = (
+            self.fmu.description.co_simulation.can_get_and_set_fmu_state,
+            self.fmu.functions.set_fmu_state,
+        ) else {
             return Err(self.unsupported("canGetAndSetFMUstate"));
         };
         // SAFETY: a live component and a state it made.

@@ -76,22 +76,6 @@ pub struct Entry {
     pub integer_max: i32,
 }
 
-/// The spec's default of `initial` where a variable leaves it out (spec 2.2.7, table of
-/// causality and variability); `None` where the attribute does not apply (inputs,
-/// independent).
-fn effective_initial(variable: &Variable) -> Option<Initial> {
-    if variable.initial.is_some() {
-        return variable.initial;
-    }
-    match (variable.causality, variable.variability) {
-        (Causality::Parameter, _) => Some(Initial::Exact),
-        (Causality::CalculatedParameter, _) => Some(Initial::Calculated),
-        (Causality::Input | Causality::Independent, _) => None,
-        (_, Variability::Constant) => Some(Initial::Exact),
-        _ => Some(Initial::Calculated),
-    }
-}
-
 /// Why `variable` may not be set in `phase`, or `None` (spec 4.2.4, footnotes 1, 3 and 6 of
 /// the state table).
 fn refusal(variable: &Variable, phase: SetPhase) -> Option<&'static str> {
@@ -107,7 +91,11 @@ fn refusal(variable: &Variable, phase: SetPhase) -> Option<&'static str> {
         return Some("it is a constant");
     }
     let input = variable.causality == Causality::Input;
-    let initial = effective_initial(variable);
+    let initial = fmu_model::rules::effective_initial(
+        variable.causality,
+        variable.variability,
+        variable.initial,
+    );
     match phase {
         // Footnote 1: initial exact or approx (inputs have a start value).
         SetPhase::Instantiated => {

@@ -8,6 +8,7 @@
 
 pub mod guid;
 pub mod model;
+pub mod rules;
 pub mod units;
 pub mod variable;
 

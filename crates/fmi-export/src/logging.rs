@@ -261,26 +261,9 @@ mod tests {
 
     #[test]
     fn categories_standard_first_then_model() {
-        let info = ModelInfo {
-            model_name: "T",
-            model_identifier: "T",
-            description: "",
-            author: "",
-            version: "",
-            copyright: "",
-            license: "",
-            default_experiment: fmu_model::DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 1.0,
-                tolerance: None,
-                step_size: 0.1,
-            },
-            // "logEvents" again: declared once only.
-            log_categories: &[("logModel", "the model's own"), ("logEvents", "again")],
-            needs_resources: false,
-            resources: Vec::new(),
-            documentation: "",
-        };
+        // "logEvents" again: declared once only.
+        let info =
+            crate::table::test_info(&[("logModel", "the model's own"), ("logEvents", "again")]);
         let categories = Categories::new(&info);
         assert_eq!(categories.names[0], STANDARD_LOG_CATEGORIES[0].0);
         assert_eq!(

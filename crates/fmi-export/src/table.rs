@@ -225,30 +225,37 @@ impl ModelTable {
     }
 }
 
+/// A minimal model description for the unit tests of this crate, with the given own log
+/// categories.
+#[cfg(test)]
+pub(crate) fn test_info(log_categories: &'static [(&'static str, &'static str)]) -> ModelInfo {
+    ModelInfo {
+        model_name: "T",
+        model_identifier: "T",
+        description: "",
+        author: "",
+        version: "",
+        copyright: "",
+        license: "",
+        default_experiment: fmu_model::DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 1.0,
+            tolerance: None,
+            step_size: 0.1,
+        },
+        log_categories,
+        needs_resources: false,
+        resources: Vec::new(),
+        documentation: "",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn info() -> ModelInfo {
-        ModelInfo {
-            model_name: "T",
-            model_identifier: "T",
-            description: "",
-            author: "",
-            version: "",
-            copyright: "",
-            license: "",
-            default_experiment: fmu_model::DefaultExperiment {
-                start_time: 0.0,
-                stop_time: 1.0,
-                tolerance: None,
-                step_size: 0.1,
-            },
-            log_categories: &[("logModel", "the model's own")],
-            needs_resources: false,
-            resources: Vec::new(),
-            documentation: "",
-        }
+        test_info(&[("logModel", "the model's own")])
     }
 
     fn variables() -> Vec<Variable> {

@@ -81,14 +81,77 @@ pub fn components(params: &VehicleParams) -> [StateComponent; STATE_COUNT] {
     ]
 }
 
-/// [`components`] as (name, unit, derivative's unit, nominal, description), the form the
-/// FMU's declaration takes.
-pub fn parts(
+/// What the time derivative of one element of x depends on (besides parameters).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Dependency {
+    /// Element `i` of x.
+    State(usize),
+    /// The command of thruster `i` (0-based).
+    Command(usize),
+    /// Axis `i` (north, east, down) of the ocean current in NED.
+    Current(usize),
+}
+
+/// Positions in x of the position, the quaternion, the linear and angular velocities and
+/// the thrusts.
+const POSITION: std::ops::Range<usize> = 0..3;
+const QUATERNION: std::ops::Range<usize> = 3..7;
+const LINEAR_VELOCITY: std::ops::Range<usize> = 7..10;
+const ANGULAR_VELOCITY: std::ops::Range<usize> = 10..13;
+const THRUST: std::ops::Range<usize> = 13..STATE_COUNT;
+
+/// The direct dependencies of the derivative of element `i` of x, read off the equations of
+/// [`crate::dynamics::Plant::derivative`] and [`derivative`]:
+/// - position rate `R(q) v`: the quaternion and the linear velocity (not the current: the
+///   position moves with the absolute velocity);
+/// - quaternion rate `1/2 q (x) [0, omega] + k (1 - |q|^2) q`: the quaternion and the angular
+///   velocity;
+/// - `nu_dot = M^-1 (tau_pro(T) - C(nu) nu - C_A(nu_r) nu_r - D(nu_r) nu_r - g(q) - ...)`, with
+///   `nu_r = nu - R(q)^T v_c`: the quaternion, nu, the thrusts and the current (M^-1 couples
+///   the axes, so every element of nu_dot is given all of them);
+/// - thrust rate `(T_target(u_j) - T_j) / tau`: thruster j's own thrust and command.
+///
+/// The position itself enters no derivative (no depth-dependent term).
+pub fn derivative_dependencies(i: usize) -> Vec<Dependency> {
+    let states = |ranges: &[std::ops::Range<usize>]| -> Vec<Dependency> {
+        ranges.iter().cloned().flatten().map(Dependency::State).collect()
+    };
+    if POSITION.contains(&i) {
+        states(&[QUATERNION, LINEAR_VELOCITY])
+    } else if QUATERNION.contains(&i) {
+        states(&[QUATERNION, ANGULAR_VELOCITY])
+    } else if LINEAR_VELOCITY.contains(&i) || ANGULAR_VELOCITY.contains(&i) {
+        let mut d = states(&[QUATERNION, LINEAR_VELOCITY, ANGULAR_VELOCITY, THRUST]);
+        d.extend((0..3).map(Dependency::Current));
+        d
+    } else {
+        let j = i - THRUST.start;
+        vec![Dependency::State(i), Dependency::Command(j)]
+    }
+}
+
+/// [`components`] as (name, unit, derivative's unit, nominal, description, the names its
+/// derivative depends on: [`derivative_dependencies`] with the inputs named by `command`
+/// and `current`), the form the FMU's declaration takes.
+pub fn parts<'a>(
     params: &VehicleParams,
-) -> impl Iterator<Item = (&'static str, &'static str, &'static str, f64, &'static str)> {
-    components(params)
-        .into_iter()
-        .map(|c| (c.name, c.unit, c.derivative_unit, c.nominal, c.description))
+    command: impl Fn(usize) -> String + 'a,
+    current: [&'a str; 3],
+) -> impl Iterator<Item = (&'static str, &'static str, &'static str, f64, &'static str, Vec<String>)> + 'a
+{
+    let components = components(params);
+    let names = components.map(|c| c.name);
+    components.into_iter().enumerate().map(move |(i, c)| {
+        let dependencies = derivative_dependencies(i)
+            .into_iter()
+            .map(|d| match d {
+                Dependency::State(k) => names[k].to_string(),
+                Dependency::Command(j) => command(j),
+                Dependency::Current(a) => current[a].to_string(),
+            })
+            .collect();
+        (c.name, c.unit, c.derivative_unit, c.nominal, c.description, dependencies)
+    })
 }
 
 impl State {

@@ -49,8 +49,7 @@ macro_rules! export_fmu {
                 use $crate::fsm::Function as F;
                 use $crate::shims as s;
 
-                const NOT_ME: &str = "this FMU implements FMI 3.0 Co-Simulation only (no Model \
-                                      Exchange)";
+                use $crate::fmi3_api::model_exchange as me;
 
                 $crate::__fmi3_functions!(__fmi3_emit_exports);
             }

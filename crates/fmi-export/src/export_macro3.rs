@@ -1,9 +1,10 @@
 //! The FMI 3.0 half of `export_fmu!`: every common function of FMI 3.0 (spec 2.2) and every
 //! Co-Simulation function (spec 4.2) once, in one table ([`__fmi3_functions!`]), emitted as
 //! `extern "C"` functions each checked at compile time against the type `fmi3XxxTYPE` of our
-//! header `include/fmi3.h`. The Model Exchange and Scheduled Execution functions are exported
-//! too, since importers (fmpy) load every function of the API, but refuse: the FMI 3.0
-//! descriptions declare Co-Simulation only. Bodies are written in the
+//! header `include/fmi3.h`, and the Model Exchange functions (spec 3.2, `me`: the FMI 3.0
+//! Model Exchange shims, `fmi_export::fmi3_api::model_exchange`) for a model with continuous
+//! states. The Scheduled Execution functions are exported too, since importers (fmpy) load
+//! every function of the API, but refuse. Bodies are written in the
 //! scope of `export_fmu!`'s module `__fmi3_exports`: `M` the model, `f3` the bindings, `t`
 //! the FMI 3.0 shims (`fmi_export::fmi3_api::shims`), `s` the FMI 2.0 shims, `F` the rows of the
 //! state table (`fmi_export::fsm::Function`), `B` the base types.
@@ -76,8 +77,7 @@ macro_rules! __fmi3_functions {
             -> f3::fmi3Status
             => t::call3::<M>(i, F::ExitInitializationMode, |inst, _| inst.exit_initialization_mode());
         fmi3EnterEventMode: fmi3EnterEventModeTYPE (i: f3::fmi3Instance) -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3EnterEventMode",
-                "this FMU has no event mode (hasEventMode=\"false\")");
+            => me::enter_event_mode::<M>(i);
         fmi3Terminate: fmi3TerminateTYPE (i: f3::fmi3Instance) -> f3::fmi3Status
             => t::call3::<M>(i, F::Terminate, |inst, _| inst.terminate());
         fmi3Reset: fmi3ResetTYPE (i: f3::fmi3Instance) -> f3::fmi3Status
@@ -284,11 +284,11 @@ macro_rules! __fmi3_functions {
             => t::unsupported::<M>(i, F::Reset, "fmi3EvaluateDiscreteStates",
                 "this FMU has no event mode (providesEvaluateDiscreteStates=\"false\")");
         fmi3UpdateDiscreteStates: fmi3UpdateDiscreteStatesTYPE (i: f3::fmi3Instance,
-            _a: *mut f3::fmi3Boolean, _b: *mut f3::fmi3Boolean, _c: *mut f3::fmi3Boolean,
-            _d: *mut f3::fmi3Boolean, _e: *mut f3::fmi3Boolean, _t: *mut f3::fmi3Float64)
-            -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3UpdateDiscreteStates",
-                "this FMU has no event mode (hasEventMode=\"false\")");
+            need: *mut f3::fmi3Boolean, terminate: *mut f3::fmi3Boolean,
+            nominals: *mut f3::fmi3Boolean, values: *mut f3::fmi3Boolean,
+            next_defined: *mut f3::fmi3Boolean, next: *mut f3::fmi3Float64) -> f3::fmi3Status
+            => me::update_discrete_states::<M>(i, need, terminate, nominals, values,
+                next_defined, next);
 
         fmi3EnterStepMode: fmi3EnterStepModeTYPE (i: f3::fmi3Instance) -> f3::fmi3Status
             => t::unsupported::<M>(i, F::Reset, "fmi3EnterStepMode",
@@ -308,12 +308,12 @@ macro_rules! __fmi3_functions {
             => t::do_step::<M>(i, current_communication_point, communication_step_size,
                 event_handling_needed, terminate_simulation, early_return, last_successful_time);
         fmi3InstantiateModelExchange: fmi3InstantiateModelExchangeTYPE (
-            instance_name: f3::fmi3String, _token: f3::fmi3String, _resource_path: f3::fmi3String,
-            _visible: f3::fmi3Boolean, _logging_on: f3::fmi3Boolean,
+            instance_name: f3::fmi3String, token: f3::fmi3String, resource_path: f3::fmi3String,
+            visible: f3::fmi3Boolean, logging_on: f3::fmi3Boolean,
             environment: f3::fmi3InstanceEnvironment, log_message: f3::fmi3LogMessageCallback)
             -> f3::fmi3Instance
-            => t::instantiate_refused("fmi3InstantiateModelExchange", instance_name, log_message,
-                environment);
+            => t::instantiate_model_exchange::<M>(instance_name, token, resource_path, visible,
+                logging_on, environment, log_message);
         fmi3InstantiateScheduledExecution: fmi3InstantiateScheduledExecutionTYPE (
             instance_name: f3::fmi3String, _token: f3::fmi3String, _resource_path: f3::fmi3String,
             _visible: f3::fmi3Boolean, _logging_on: f3::fmi3Boolean,
@@ -325,38 +325,43 @@ macro_rules! __fmi3_functions {
                 log_message, environment);
         fmi3EnterContinuousTimeMode: fmi3EnterContinuousTimeModeTYPE (i: f3::fmi3Instance)
             -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3EnterContinuousTimeMode", NOT_ME);
+            => me::enter_continuous_time_mode::<M>(i);
         fmi3CompletedIntegratorStep: fmi3CompletedIntegratorStepTYPE (i: f3::fmi3Instance,
-            _no_set: f3::fmi3Boolean, _enter: *mut f3::fmi3Boolean, _term: *mut f3::fmi3Boolean)
+            _no_set: f3::fmi3Boolean, enter: *mut f3::fmi3Boolean, term: *mut f3::fmi3Boolean)
             -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3CompletedIntegratorStep", NOT_ME);
-        fmi3SetTime: fmi3SetTimeTYPE (i: f3::fmi3Instance, _time: f3::fmi3Float64)
+            => me::completed_integrator_step::<M>(i, enter, term);
+        fmi3SetTime: fmi3SetTimeTYPE (i: f3::fmi3Instance, time: f3::fmi3Float64)
             -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3SetTime", NOT_ME);
+            => me::set_time::<M>(i, time);
         fmi3SetContinuousStates: fmi3SetContinuousStatesTYPE (i: f3::fmi3Instance,
-            _x: *const f3::fmi3Float64, _n: usize) -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3SetContinuousStates", NOT_ME);
+            x: *const f3::fmi3Float64, n: usize) -> f3::fmi3Status
+            => me::set_continuous_states::<M>(i, x, n);
         fmi3GetContinuousStateDerivatives: fmi3GetContinuousStateDerivativesTYPE (
-            i: f3::fmi3Instance, _dx: *mut f3::fmi3Float64, _n: usize) -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3GetContinuousStateDerivatives", NOT_ME);
+            i: f3::fmi3Instance, dx: *mut f3::fmi3Float64, n: usize) -> f3::fmi3Status
+            => me::vector_out::<M>(i, F::GetDerivatives, "fmi3GetContinuousStateDerivatives",
+                "derivatives[]", dx, n, |inst, dx| inst.get_derivatives(dx));
         fmi3GetEventIndicators: fmi3GetEventIndicatorsTYPE (i: f3::fmi3Instance,
-            _z: *mut f3::fmi3Float64, _n: usize) -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3GetEventIndicators", NOT_ME);
+            z: *mut f3::fmi3Float64, n: usize) -> f3::fmi3Status
+            => me::vector_out::<M>(i, F::GetEventIndicators, "fmi3GetEventIndicators",
+                "eventIndicators[]", z, n, |inst, z| inst.get_event_indicators(z));
         fmi3GetContinuousStates: fmi3GetContinuousStatesTYPE (i: f3::fmi3Instance,
-            _x: *mut f3::fmi3Float64, _n: usize) -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3GetContinuousStates", NOT_ME);
+            x: *mut f3::fmi3Float64, n: usize) -> f3::fmi3Status
+            => me::vector_out::<M>(i, F::GetContinuousStates, "fmi3GetContinuousStates",
+                "continuousStates[]", x, n, |inst, x| inst.get_continuous_states(x));
         fmi3GetNominalsOfContinuousStates: fmi3GetNominalsOfContinuousStatesTYPE (
-            i: f3::fmi3Instance, _x: *mut f3::fmi3Float64, _n: usize) -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3GetNominalsOfContinuousStates", NOT_ME);
+            i: f3::fmi3Instance, x: *mut f3::fmi3Float64, n: usize) -> f3::fmi3Status
+            => me::vector_out::<M>(i, F::GetNominalsOfContinuousStates,
+                "fmi3GetNominalsOfContinuousStates", "nominals[]", x, n,
+                |inst, x| inst.get_nominals(x));
         fmi3GetNumberOfEventIndicators: fmi3GetNumberOfEventIndicatorsTYPE (
-            i: f3::fmi3Instance, _n: *mut usize) -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3GetNumberOfEventIndicators", NOT_ME);
+            i: f3::fmi3Instance, n: *mut usize) -> f3::fmi3Status
+            => me::get_number::<M>(i, F::GetNumberOfEventIndicators, n);
         fmi3GetNumberOfContinuousStates: fmi3GetNumberOfContinuousStatesTYPE (
-            i: f3::fmi3Instance, _n: *mut usize) -> f3::fmi3Status
-            => t::unsupported::<M>(i, F::Reset, "fmi3GetNumberOfContinuousStates", NOT_ME);
+            i: f3::fmi3Instance, n: *mut usize) -> f3::fmi3Status
+            => me::get_number::<M>(i, F::GetNumberOfContinuousStates, n);
         fmi3ActivateModelPartition: fmi3ActivateModelPartitionTYPE (i: f3::fmi3Instance,
             _clock: f3::fmi3ValueReference, _time: f3::fmi3Float64) -> f3::fmi3Status
             => t::unsupported::<M>(i, F::Reset, "fmi3ActivateModelPartition",
-                "this FMU implements FMI 3.0 Co-Simulation only (no Scheduled Execution)");
+                "this FMU offers no Scheduled Execution");
     } };
 }

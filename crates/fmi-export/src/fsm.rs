@@ -159,11 +159,14 @@ pub enum Function {
     GetContinuousStates,
     GetDerivatives,
     GetNominalsOfContinuousStates,
+    /// FMI 3.0 only (spec 3.2.4): FMI 2.0 has the counts in modelDescription.xml alone.
+    GetNumberOfContinuousStates,
+    GetNumberOfEventIndicators,
 }
 
 impl Function {
     /// Every function, in the table's row order.
-    pub const ALL: [Function; 41] = [
+    pub const ALL: [Function; 43] = [
         Function::SetDebugLogging,
         Function::FreeInstance,
         Function::SetupExperiment,
@@ -205,6 +208,8 @@ impl Function {
         Function::GetContinuousStates,
         Function::GetDerivatives,
         Function::GetNominalsOfContinuousStates,
+        Function::GetNumberOfContinuousStates,
+        Function::GetNumberOfEventIndicators,
     ];
 
     /// The interface this function belongs to, if only one (spec 3.2 Model Exchange,
@@ -230,7 +235,9 @@ impl Function {
             | GetEventIndicators
             | GetContinuousStates
             | GetDerivatives
-            | GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            | GetNominalsOfContinuousStates
+            | GetNumberOfContinuousStates
+            | GetNumberOfEventIndicators => Some(Interface::ModelExchange),
             _ => None,
         }
     }
@@ -279,6 +286,8 @@ impl Function {
             Function::GetContinuousStates => "fmi2GetContinuousStates",
             Function::GetDerivatives => "fmi2GetDerivatives",
             Function::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            Function::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
+            Function::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
         }
     }
 }
@@ -335,6 +344,10 @@ const fn row(function: Function) -> Row {
         GetEventIndicators | GetContinuousStates
         | GetDerivatives                  => [N,   Y,   N,   N,   N,   N,   Y,   Y,   N,    Y,   Y],
         GetNominalsOfContinuousStates     => [Y,   N,   N,   N,   N,   N,   Y,   Y,   N,    Y,   Y],
+        // FMI 3.0 only (spec 3.2.4, its table of section 3.2): wherever the instance exists
+        // and is not fatal.
+        GetNumberOfContinuousStates
+        | GetNumberOfEventIndicators      => [Y,   Y,   N,   N,   N,   N,   Y,   Y,   N,    Y,   Y],
     };
     row
 }

@@ -117,7 +117,8 @@ pub struct Instance<M: FmuModel> {
     pub undo_real: Vec<(usize, f64)>,
     /// The FMU states this instance handed out and the importer has not freed.
     pub saved_states: SavedStates<M>,
-    /// For an instance made by fmi3InstantiateCoSimulation: its FMI 3.0 variables
+    /// For an instance made by fmi3InstantiateCoSimulation or fmi3InstantiateModelExchange:
+    /// its FMI 3.0 variables
     /// ([`crate::fmi3_api`]); `None` for FMI 2.0.
     pub fmi3: Option<crate::fmi3_api::Fmi3Map>,
     /// What fmi2Instantiate's fmuType made this instance: Co-Simulation or Model Exchange
@@ -157,8 +158,14 @@ impl<M: FmuModel> Instance<M> {
         log: Logger,
         request: &InstantiateRequest<'_>,
     ) -> Option<Box<Self>> {
+        // The function the importer called, for messages (FMI 3.0 has one per interface).
+        let caller = match (log.is_fmi3(), request.fmu_type) {
+            (true, Some(Interface::ModelExchange)) => "fmi3InstantiateModelExchange",
+            (true, _) => "fmi3InstantiateCoSimulation",
+            (false, _) => "fmi2Instantiate",
+        };
         let fail = |message: String| -> Option<Box<Self>> {
-            log.error(&format!("fmi2Instantiate: {message}"));
+            log.error(&format!("{caller}: {message}"));
             None
         };
         let Some(interface) = request.fmu_type else {
@@ -200,7 +207,7 @@ impl<M: FmuModel> Instance<M> {
         model.update_outputs();
         log.info_with(LOG_EVENTS, || {
             format!(
-                "fmi2Instantiate: {} instance {:?} created",
+                "{caller}: {} instance {:?} created",
                 table.info.model_identifier, request.instance_name
             )
         });

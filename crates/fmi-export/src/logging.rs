@@ -137,6 +137,11 @@ impl Logger {
         }
     }
 
+    /// Whether this logger delivers to an FMI 3.0 `logMessage` ([`Logger::new_fmi3`]).
+    pub fn is_fmi3(&self) -> bool {
+        self.fmi3_callback.is_some()
+    }
+
     /// A logger for an FMI 3.0 instance: `logMessage` of fmi3Instantiate*.
     pub fn new_fmi3(
         callback: fmi3::fmi3LogMessageCallback,

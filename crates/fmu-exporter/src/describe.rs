@@ -258,8 +258,9 @@ fn scalar_variable(
 /// and, for a Model Exchange model, of every continuous state (the Knowns of an output in
 /// Model Exchange are the inputs and the states; the declaration says which inputs, and an
 /// output that depends on none still follows the state: all of them are listed, which is
-/// never wrong). Derivatives (Model Exchange): each state derivative, depending on every
-/// Known (the attribute is left out). InitialUnknowns: outputs with initial approx or
+/// never wrong). Derivatives (Model Exchange): each state derivative with the states and
+/// inputs its declaration says it depends on (`ContinuousState::dependencies`; without them
+/// on every Known, the attribute left out). InitialUnknowns: outputs with initial approx or
 /// calculated, calculated parameters, and for Model Exchange the states and derivatives
 /// with initial approx or calculated (spec 2.2.8, InitialUnknowns), in index order,
 /// depending on every Known.
@@ -284,7 +285,15 @@ fn model_structure(variables: &[Variable]) -> fmi2::ModelStructure {
         .collect();
     let derivatives: Vec<_> = states
         .iter()
-        .map(|&(_, derivative)| fmi2::Unknown { index: derivative + 1, ..fmi2::Unknown::default() })
+        .map(|&(_, derivative)| fmi2::Unknown {
+            index: derivative + 1,
+            dependencies: variables[derivative].dependencies.as_ref().map(|vrs| {
+                let mut indices: Vec<usize> = vrs.iter().filter_map(|&vr| index_of(vr)).collect();
+                indices.sort_unstable();
+                indices
+            }),
+            dependencies_kind: None,
+        })
         .collect();
     let in_state_vector =
         |i: usize| states.iter().any(|&(state, derivative)| i == state || i == derivative);
@@ -305,7 +314,7 @@ fn model_structure(variables: &[Variable]) -> fmi2::ModelStructure {
 }
 
 /// initial approx or calculated (explicitly or by default).
-fn is_calculated(variable: &Variable) -> bool {
+pub(crate) fn is_calculated(variable: &Variable) -> bool {
     let initial = effective_initial(variable.causality, variable.variability, variable.initial);
     matches!(initial, Some(Initial::Approx | Initial::Calculated))
 }

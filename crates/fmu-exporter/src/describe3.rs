@@ -13,7 +13,8 @@ use fmu_model::{
 };
 
 use crate::describe::{
-    GENERATION_TOOL, SimpleTypes, is_initial_unknown, non_empty, type_key, unit_definitions,
+    GENERATION_TOOL, SimpleTypes, is_calculated, is_initial_unknown, non_empty, type_key,
+    unit_definitions,
 };
 use crate::error::ExportError;
 use crate::validate::validate;
@@ -47,7 +48,12 @@ pub fn build(info: &ModelInfo, variables: &[Variable]) -> Result<ModelDescriptio
         license: non_empty(&info.license),
         generation_tool: Some(GENERATION_TOOL.to_string()),
         variable_naming_convention: fmi_schema::fmi2::NamingConvention::Structured,
-        model_exchange: None,
+        model_exchange: (!fmu_model::continuous_states(variables).is_empty()).then(|| {
+            fmi3::ModelExchange {
+                model_identifier: info.model_identifier.to_string(),
+                ..fmu_model::capabilities::MODEL_EXCHANGE_FMI3
+            }
+        }),
         co_simulation: Some(fmi3::CoSimulation {
             model_identifier: info.model_identifier.to_string(),
             ..fmu_model::capabilities::CO_SIMULATION_FMI3
@@ -105,7 +111,7 @@ pub fn build(info: &ModelInfo, variables: &[Variable]) -> Result<ModelDescriptio
             step_size: Some(experiment.step_size),
         }),
         model_variables: fmi3::ModelVariables {
-            variables: view.iter().map(|v| variable(v, variables, &types)).collect(),
+            variables: view.iter().map(|v| variable(v, &view, variables, &types)).collect(),
         },
         model_structure: model_structure(&view, variables),
     })
@@ -144,7 +150,12 @@ fn description(elements: &[&Variable]) -> Option<String> {
     Some(parts.join("; "))
 }
 
-fn variable(v: &Fmi3Variable, variables: &[Variable], types: &SimpleTypes) -> fmi3::Variable {
+fn variable(
+    v: &Fmi3Variable,
+    view: &[Fmi3Variable],
+    variables: &[Variable],
+    types: &SimpleTypes,
+) -> fmi3::Variable {
     if v.kind == Fmi3Kind::Time {
         return fmi3::Variable::Float64(fmi3::Float64 {
             name: v.name.clone(),
@@ -197,7 +208,8 @@ fn variable(v: &Fmi3Variable, variables: &[Variable], types: &SimpleTypes) -> fm
                 max: a.max,
                 nominal: a.nominal,
                 start: starts,
-                derivative: None,
+                // A state's derivative names the state by its FMI 3.0 value reference.
+                derivative: first.derivative_of.and_then(|vr| owner(view, variables, vr)),
                 dimensions,
             })
         }
@@ -265,13 +277,25 @@ fn variable(v: &Fmi3Variable, variables: &[Variable], types: &SimpleTypes) -> fm
 }
 
 /// Spec 2.4.8, by value reference: every output in the order of ModelVariables, with the
-/// FMI 3.0 variables of the inputs it depends on (for an array, those of any element); the
-/// initial unknowns as for FMI 2.0.
+/// FMI 3.0 variables of the inputs it depends on (for an array, those of any element) and,
+/// for a Model Exchange model, every continuous state (as for FMI 2.0, `describe`); each
+/// state derivative (`ContinuousStateDerivative`, in the order of the state vector) with
+/// the FMI 3.0 variables of the states and inputs it is declared to depend on (an input
+/// array as a whole); the initial unknowns as for FMI 2.0: outputs with initial
+/// approx or calculated, calculated parameters, and the states and derivatives with initial
+/// approx or calculated.
 fn model_structure(view: &[Fmi3Variable], variables: &[Variable]) -> fmi3::ModelStructure {
     let mut structure = fmi3::ModelStructure::default();
+    let states = fmu_model::continuous_states(variables);
+    let state_vrs: Vec<u32> = states
+        .iter()
+        .filter_map(|&(state, _)| owner(view, variables, variables[state].value_reference))
+        .collect();
+    let in_state_vector =
+        |i: usize| states.iter().any(|&(state, derivative)| i == state || i == derivative);
     for v in view {
-        let Some(&first) = v.elements().first() else { continue };
-        let first = &variables[first];
+        let Some(&position) = v.elements().first() else { continue };
+        let first = &variables[position];
         if first.causality == Causality::Output {
             // The union of the elements' (all Some or all None, fmi3_view groups no others).
             let dependencies = first.dependencies.as_ref().map(|_| {
@@ -280,6 +304,7 @@ fn model_structure(view: &[Fmi3Variable], variables: &[Variable]) -> fmi3::Model
                     .iter()
                     .flat_map(|&e| variables[e].dependencies.iter().flatten())
                     .filter_map(|&vr| owner(view, variables, vr))
+                    .chain(state_vrs.iter().copied())
                     .collect();
                 owners.sort_unstable();
                 owners.dedup();
@@ -289,11 +314,25 @@ fn model_structure(view: &[Fmi3Variable], variables: &[Variable]) -> fmi3::Model
                 .outputs
                 .push(fmi3::Unknown { value_reference: v.value_reference, dependencies });
         }
-        if is_initial_unknown(first) {
+        if is_initial_unknown(first) || (in_state_vector(position) && is_calculated(first)) {
             structure
                 .initial_unknowns
                 .push(fmi3::Unknown { value_reference: v.value_reference, dependencies: None });
         }
     }
+    structure.continuous_state_derivatives = states
+        .iter()
+        .filter_map(|&(_, derivative)| {
+            let value_reference = owner(view, variables, variables[derivative].value_reference)?;
+            let dependencies = variables[derivative].dependencies.as_ref().map(|vrs| {
+                let mut owners: Vec<u32> =
+                    vrs.iter().filter_map(|&vr| owner(view, variables, vr)).collect();
+                owners.sort_unstable();
+                owners.dedup();
+                owners
+            });
+            Some(fmi3::Unknown { value_reference, dependencies })
+        })
+        .collect();
     structure
 }

@@ -132,9 +132,11 @@ fn validate_variable(variable: &Variable) -> Result<(), ExportError> {
                 .into(),
         );
     }
-    if variable.dependencies.is_some() && causality != Causality::Output {
+    let derivative = variable.derivative_of.is_some();
+    if variable.dependencies.is_some() && causality != Causality::Output && !derivative {
         return refuse(
-            "declares dependencies but is not an output (ModelStructure/Outputs, spec 2.2.8)"
+            "declares dependencies but is neither an output nor a state derivative \
+             (ModelStructure/Outputs and Derivatives, spec 2.2.8)"
                 .into(),
         );
     }
@@ -248,9 +250,11 @@ fn validate_units(
     }
 }
 
-/// ModelStructure/Outputs (spec 2.2.8): an output's dependencies name inputs, once each.
+/// ModelStructure (spec 2.2.8): an output's dependencies name inputs, a state derivative's
+/// inputs and continuous states, once each.
 fn validate_dependencies(variables: &[Variable]) -> Result<(), ExportError> {
     let by_reference: HashMap<_, _> = variables.iter().map(|v| (v.value_reference, v)).collect();
+    let states: HashSet<_> = variables.iter().filter_map(|v| v.derivative_of).collect();
     for variable in variables {
         let Some(dependencies) = &variable.dependencies else {
             continue;
@@ -265,6 +269,7 @@ fn validate_dependencies(variables: &[Variable]) -> Result<(), ExportError> {
             }
             match by_reference.get(vr) {
                 Some(known) if known.causality == Causality::Input => {}
+                Some(_) if variable.derivative_of.is_some() && states.contains(vr) => {}
                 Some(other) => {
                     return Err(ExportError::declaration(format!(
                         "variable {}: depends on {}, which is not an input (spec 2.2.8: an \

@@ -53,6 +53,19 @@ pub const CO_SIMULATION_FMI3: fmi_schema::fmi3::CoSimulation = fmi_schema::fmi3:
     has_event_mode: false,
 };
 
+/// The FMI 3.0 `<ModelExchange>` flags (spec 3.4) of a model with continuous states, with an
+/// empty modelIdentifier: those of [`MODEL_EXCHANGE`] where FMI 3.0 has them (checked
+/// below); fmi3CompletedIntegratorStep is not needed, as in FMI 2.0.
+pub const MODEL_EXCHANGE_FMI3: fmi_schema::fmi3::ModelExchange = fmi_schema::fmi3::ModelExchange {
+    model_identifier: String::new(),
+    needs_execution_tool: false,
+    can_be_instantiated_only_once_per_process: false,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivatives: false,
+    needs_completed_integrator_step: false,
+};
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -73,5 +86,22 @@ mod tests {
             three.can_handle_variable_communication_step_size
         );
         assert_eq!(two.max_output_derivative_order, three.max_output_derivative_order);
+    }
+
+    #[test]
+    fn the_fmi3_model_exchange_flags_are_the_fmi2_ones() {
+        let (two, three) = (MODEL_EXCHANGE, MODEL_EXCHANGE_FMI3);
+        assert_eq!(two.needs_execution_tool, three.needs_execution_tool);
+        assert_eq!(
+            two.can_be_instantiated_only_once_per_process,
+            three.can_be_instantiated_only_once_per_process
+        );
+        assert_eq!(two.can_get_and_set_fmu_state, three.can_get_and_set_fmu_state);
+        assert_eq!(two.can_serialize_fmu_state, three.can_serialize_fmu_state);
+        assert_eq!(two.provides_directional_derivative, three.provides_directional_derivatives);
+        assert_eq!(
+            two.completed_integrator_step_not_needed,
+            !three.needs_completed_integrator_step
+        );
     }
 }

@@ -256,6 +256,29 @@ pub struct ContinuousState {
     /// `nominal`): an integrator's absolute tolerance is its relative one times this.
     pub nominal: f64,
     pub description: String,
+    /// The names of the states and inputs its derivative depends on (ModelStructure
+    /// Derivatives / ContinuousStateDerivative `dependencies`); `None`: on every known.
+    pub dependencies: Option<Vec<String>>,
+}
+
+/// A state with the names its derivative depends on.
+impl<N: Into<String>, D: Into<String>> From<(N, &'static str, &'static str, f64, D, Vec<String>)>
+    for ContinuousState
+{
+    fn from(
+        (name, unit, derivative_unit, nominal, description, dependencies): (
+            N,
+            &'static str,
+            &'static str,
+            f64,
+            D,
+            Vec<String>,
+        ),
+    ) -> Self {
+        let mut state = ContinuousState::from((name, unit, derivative_unit, nominal, description));
+        state.dependencies = Some(dependencies);
+        state
+    }
 }
 
 /// The declarations of model `M`, in order.
@@ -448,6 +471,7 @@ impl<N: Into<String>, D: Into<String>> From<(N, &'static str, &'static str, f64,
             derivative_unit,
             nominal,
             description: description.into(),
+            dependencies: None,
         }
     }
 }
@@ -494,6 +518,10 @@ impl<M: FmuModel> Declarations<M> {
             let mut builder =
                 self.real(format!("der({})", state.name), get).local().unit(state.derivative_unit);
             builder.variable().derivative_of = Some(state_vrs[i]);
+            let builder = match &state.dependencies {
+                Some(names) => builder.depends_on(names.clone()),
+                None => builder,
+            };
             builder.describe(format!("Time derivative of {}", state.name));
         }
     }

@@ -121,7 +121,8 @@ impl Interface for CiscreaAuv {
         for spec in PARAMS {
             declare_parameter(d, spec);
         }
-        d.continuous_states(state_vector::parts(&VehicleParams::default()));
+        let (command, current) = (|i| THRUSTER_CMD.name(i).to_string(), CURRENT.map(|s| s.name));
+        d.continuous_states(state_vector::parts(&VehicleParams::default(), command, current));
     }
 }
 

@@ -19,6 +19,8 @@
 //! ([`wording`]): FMI 2.0 function names become their FMI 3.0 counterparts.
 
 #[allow(unsafe_code)]
+pub mod model_exchange;
+#[allow(unsafe_code)]
 pub mod shims;
 
 use std::borrow::Cow;
@@ -140,7 +142,7 @@ pub fn fmi3_type_name(base_type: BaseType) -> &'static str {
 
 /// FMI 2.0 words of the layer's messages and their FMI 3.0 counterparts, longest first
 /// where one is the start of another.
-const WORDING: [(&str, &str); 27] = [
+const WORDING: [(&str, &str); 30] = [
     ("fmi2GetReal", "fmi3GetFloat64"),
     ("fmi2SetReal", "fmi3SetFloat64"),
     ("fmi2GetInteger", "fmi3GetInt32"),
@@ -165,7 +167,10 @@ const WORDING: [(&str, &str); 27] = [
     ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
     ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
     ("fmi2GetDirectionalDerivative", "fmi3GetDirectionalDerivative"),
+    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
+    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
     ("FMI 2.0 section 4.2.4", "FMI 3.0 section 4.2, the layer's table in docs/fmi-layer.md"),
+    ("FMI 2.0 section 3.2.3", "FMI 3.0 section 3.2, the layer's table in docs/fmi-layer.md"),
     ("stepComplete", "stepMode"),
     ("fmi2", "fmi3"),
 ];

@@ -21,7 +21,7 @@ use fmu_model::{BaseType, FmuModel};
 
 use super::Fmi3Map;
 use crate::ffi;
-use crate::fsm::{Function, State};
+use crate::fsm::{Function, Interface, State};
 use crate::instance::{Instance, InstantiateRequest};
 use crate::logging::{Categories, Logger};
 use crate::shims::call;
@@ -83,39 +83,121 @@ pub unsafe fn instantiate_co_simulation<M: FmuModel>(
     log_message: fmi3LogMessageCallback,
     _intermediate_update: fmi3::fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
+    let request = Request3 {
+        interface: Interface::CoSimulation,
+        instance_name,
+        instantiation_token,
+        resource_path,
+        logging_on,
+        instance_environment,
+        log_message,
+    };
+    // SAFETY: the caller's promise.
+    unsafe {
+        instantiate3::<M>(&request, |instance| {
+            if event_mode_used {
+                instance.log.error(
+                    "fmi3InstantiateCoSimulation: eventModeUsed is true, but this FMU has no \
+                     event mode (hasEventMode=\"false\")",
+                );
+                return false;
+            }
+            if n_required_intermediate_variables > 0 {
+                // They name what the importer would access in intermediate update mode,
+                // which this FMU never enters: nothing to refuse (docs/fmi-layer.md, FMI 3.0).
+                instance.log.warning(&format!(
+                    "fmi3InstantiateCoSimulation: {n_required_intermediate_variables} \
+                     requiredIntermediateVariables ignored: this FMU provides no intermediate \
+                     update (providesIntermediateUpdate=\"false\") and never calls \
+                     intermediateUpdate"
+                ));
+            }
+            true
+        })
+    }
+}
+
+/// `fmi3InstantiateModelExchange` (spec 3.2.1): an instance of fmuType Model Exchange, for a
+/// model with continuous states; NULL with the reason logged otherwise (the FMI 2.0 check:
+/// a model without states is Co-Simulation only).
+///
+/// # Safety
+/// See the module documentation.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate_model_exchange<M: FmuModel>(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    resource_path: fmi3String,
+    _visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let request = Request3 {
+        interface: Interface::ModelExchange,
+        instance_name,
+        instantiation_token,
+        resource_path,
+        logging_on,
+        instance_environment,
+        log_message,
+    };
+    // SAFETY: the caller's promise.
+    unsafe { instantiate3::<M>(&request, |_| true) }
+}
+
+/// The arguments that FMI 3.0's instantiation functions share.
+struct Request3 {
+    interface: Interface,
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    resource_path: fmi3String,
+    logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+}
+
+/// An FMI 3.0 instance of `request.interface`: the FMI 2.0 instantiation with the FMI 3.0
+/// map, then `accept` (the interface's own checks); NULL, with the reason logged, on any
+/// refusal or panic.
+///
+/// # Safety
+/// The strings of `request` are NULL or NUL-terminated.
+unsafe fn instantiate3<M: FmuModel>(
+    request: &Request3,
+    accept: impl FnOnce(&mut Instance<M>) -> bool,
+) -> fmi3Instance {
+    let function = match request.interface {
+        Interface::CoSimulation => "fmi3InstantiateCoSimulation",
+        Interface::ModelExchange => "fmi3InstantiateModelExchange",
+    };
     // SAFETY: NULL or NUL-terminated strings (the caller's promise).
-    let name = unsafe { ffi::c_str(instance_name) }.map(|n| n.to_string_lossy().into_owned());
-    let token =
-        unsafe { ffi::c_str(instantiation_token) }.map(|t| t.to_string_lossy().into_owned());
-    let path = unsafe { ffi::c_str(resource_path) }.map(|p| p.to_string_lossy().into_owned());
+    let text = |s| unsafe { ffi::c_str(s) }.map(|t| t.to_string_lossy().into_owned());
+    let name = text(request.instance_name);
+    let token = text(request.instantiation_token);
+    let path = text(request.resource_path);
+    let (log_message, environment, logging_on) =
+        (request.log_message, request.instance_environment, request.logging_on);
     let bare = |name: &str| {
-        Logger::new_fmi3(log_message, instance_environment, name, Categories::none(), logging_on)
+        Logger::new_fmi3(log_message, environment, name, Categories::none(), logging_on)
     };
     let built = catch_unwind(AssertUnwindSafe(|| {
         let Some(name) = name.as_deref() else {
-            bare("").error("fmi3InstantiateCoSimulation: instanceName is NULL");
+            bare("").error(&format!("{function}: instanceName is NULL"));
             return None;
         };
-        if event_mode_used {
-            bare(name).error(
-                "fmi3InstantiateCoSimulation: eventModeUsed is true, but this FMU has no event \
-                 mode (hasEventMode=\"false\")",
-            );
-            return None;
-        }
         let table = match ModelTable::<M>::of() {
             Ok(table) => table,
             Err(message) => {
                 bare(name).error(&format!(
-                    "fmi3InstantiateCoSimulation: the model's variable declarations are \
-                     invalid: {message}"
+                    "{function}: the model's variable declarations are invalid: {message}"
                 ));
                 return None;
             }
         };
         let log = Logger::new_fmi3(
             log_message,
-            instance_environment,
+            environment,
             name,
             Categories::new(&table.info),
             logging_on,
@@ -124,20 +206,13 @@ pub unsafe fn instantiate_co_simulation<M: FmuModel>(
         let location = path.as_deref().map(|p| fmi_schema::uri::file_uri(std::path::Path::new(p)));
         let request = InstantiateRequest {
             instance_name: name,
-            fmu_type: Some(crate::fsm::Interface::CoSimulation),
+            fmu_type: Some(request.interface),
             guid: token.as_deref(),
             resource_location: location.as_deref(),
         };
         let mut instance = Instance::<M>::instantiate(table, log, &request)?;
-        if n_required_intermediate_variables > 0 {
-            // They name what the importer would access in intermediate update mode, which
-            // this FMU never enters: nothing to refuse (docs/fmi-layer.md, FMI 3.0).
-            instance.log.warning(&format!(
-                "fmi3InstantiateCoSimulation: {n_required_intermediate_variables} \
-                 requiredIntermediateVariables ignored: this FMU provides no intermediate \
-                 update (providesIntermediateUpdate=\"false\") and never calls \
-                 intermediateUpdate"
-            ));
+        if !accept(&mut instance) {
+            return None;
         }
         instance.fmi3 = Some(Fmi3Map::of(&instance));
         Some(instance)
@@ -148,8 +223,8 @@ pub unsafe fn instantiate_co_simulation<M: FmuModel>(
     }
 }
 
-/// `fmi3InstantiateModelExchange` and `fmi3InstantiateScheduledExecution`: this FMU offers
-/// neither over FMI 3.0; NULL with the reason logged.
+/// `fmi3InstantiateScheduledExecution`: this FMU does not offer it; NULL with the reason
+/// logged.
 ///
 /// # Safety
 /// `instance_name` is NULL or NUL-terminated.
@@ -162,8 +237,12 @@ pub unsafe fn instantiate_refused(
     // SAFETY: the caller's promise.
     let name = unsafe { ffi::c_str(instance_name) }.map(|n| n.to_string_lossy().into_owned());
     let name = name.as_deref().unwrap_or("");
-    Logger::new_fmi3(log_message, instance_environment, name, Categories::none(), true)
-        .error(&format!("{function}: this FMU implements FMI 3.0 Co-Simulation only"));
+    Logger::new_fmi3(log_message, instance_environment, name, Categories::none(), true).error(
+        &format!(
+            "{function}: this FMU implements FMI 3.0 Co-Simulation and, with continuous \
+             states, Model Exchange only (no Scheduled Execution)"
+        ),
+    );
     std::ptr::null_mut()
 }
 

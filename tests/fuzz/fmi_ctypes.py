@@ -95,6 +95,17 @@ SIGNATURES = {
     "fmi2GetIntegerStatus": (STATUS, [P, c_uint, P]),
     "fmi2GetBooleanStatus": (STATUS, [P, c_uint, P]),
     "fmi2GetStringStatus": (STATUS, [P, c_uint, P]),
+    # Model Exchange (spec 3.2), for FMUs that declare it.
+    "fmi2EnterEventMode": (STATUS, [P]),
+    "fmi2NewDiscreteStates": (STATUS, [P, P]),
+    "fmi2EnterContinuousTimeMode": (STATUS, [P]),
+    "fmi2CompletedIntegratorStep": (STATUS, [P, c_int, P, P]),
+    "fmi2SetTime": (STATUS, [P, c_double]),
+    "fmi2SetContinuousStates": (STATUS, [P, P, c_size_t]),
+    "fmi2GetEventIndicators": (STATUS, [P, P, c_size_t]),
+    "fmi2GetContinuousStates": (STATUS, [P, P, c_size_t]),
+    "fmi2GetDerivatives": (STATUS, [P, P, c_size_t]),
+    "fmi2GetNominalsOfContinuousStates": (STATUS, [P, P, c_size_t]),
 }
 
 
@@ -122,8 +133,9 @@ class FmuInfo:
     start_time: float
     stop_time: float
     log_categories: tuple[str, ...]
-    # Whether the FMU is Model Exchange too (docs/model-exchange.md).
+    # Whether the FMU is Model Exchange too (docs/model-exchange.md), and its state count.
     model_exchange: bool = False
+    state_count: int = 0
 
     @property
     def library(self) -> pathlib.Path:
@@ -177,6 +189,7 @@ def unpack_existing(into: pathlib.Path, fmu_path: pathlib.Path) -> FmuInfo:
         stop_time=float(attrib.get("stopTime", "1.0")),
         log_categories=tuple(c.get("name") for c in root.iter("Category")),
         model_exchange=root.find("ModelExchange") is not None,
+        state_count=sum(1 for r in root.iter("Real") if r.get("derivative") is not None),
     )
 
 

@@ -23,7 +23,12 @@ What is checked (see docs/robustness.md):
   impossible lengths, misaligned arrays, non-finite or non-positive steps, foreign or bogus
   FMU states and corrupted serialized states return fmi2Error; fmi2Instantiate refuses a
   wrong GUID, a NULL name or GUID, an fmuType other than 0 and 1, and fmuType
-  ModelExchange of an FMU without <ModelExchange> (one with it is accepted and freed at once).
+  ModelExchange of an FMU without <ModelExchange> (one with it is accepted and freed at once);
+- for an FMU with <ModelExchange>, natural Model Exchange runs (``act_model_exchange``:
+  initialization, event mode, explicit Euler steps in continuous-time mode, an FMU state
+  round trip) with each state's forbidden calls, wrong lengths, non-finite states and times
+  and NULL arrays mixed in: the natural calls must answer fmi2OK, the hostile ones fmi2Error
+  with a message.
 
 Sequences are seeded by (seed, model identifier, index): the same seed gives the same
 sequences and the same summary (the digest line hashes every call's status and message
@@ -900,6 +905,90 @@ class Sequence:
             if value != b"2.0":
                 self.finding("oracle", "fmi2GetVersion", repr(value), None)
 
+    def act_model_exchange(self):
+        """A natural Model Exchange run of an FMU that declares it (docs/model-exchange.md):
+        instantiate, initialize, event mode, continuous-time mode, explicit Euler steps of
+        fmi2SetTime / fmi2GetDerivatives / fmi2SetContinuousStates /
+        fmi2CompletedIntegratorStep, with hostile calls mixed in (each state's forbidden
+        calls, wrong lengths, NaN states and times, NULL arrays, an FMU state round trip);
+        freed at the end. Natural calls must answer fmi2OK, hostile ones fmi2Error with a
+        message."""
+        if not self.info.model_exchange:
+            return
+        rng, n = self.rng, self.info.state_count
+        env = self.next_env
+        self.next_env += 1
+        functions = self.ctx.functions(logger=True, memory=True, env=env)
+        location = (self.info.unzip_dir / "resources").as_uri().encode()
+        ptr, _ = self.call("fmi2Instantiate", None,
+                           (f"me{env}".encode(), F.MODEL_EXCHANGE, self.info.guid.encode(),
+                            location, addressof(functions), 0, 0), "ModelExchange")
+        if not ptr:
+            self.finding("oracle", "fmi2Instantiate", "refused Model Exchange", "NULL")
+            return
+        inst = Instance(ptr, env, True, functions)
+        ok, err = F.OK, F.ERROR
+        x, dx = (c_double * n)(), (c_double * n)()
+        flag, flag2 = c_int(), c_int()
+        info = (c_double * 8)()  # room for fmi2EventInfo, 8-byte aligned
+        self.call("fmi2SetContinuousStates", inst, (ptr, x, n), "instantiated", expect=err)
+        self.call("fmi2SetupExperiment", inst, (ptr, 0, 0.0, 0.0, 0, 0.0), "", expect=ok)
+        self.call("fmi2EnterInitializationMode", inst, (ptr,), "", expect=ok)
+        self.call("fmi2CompletedIntegratorStep", inst, (ptr, 1, addressof(flag), addressof(flag2)),
+                  "initializationMode", expect=err)
+        self.call("fmi2ExitInitializationMode", inst, (ptr,), "", expect=ok)
+        self.call("fmi2NewDiscreteStates", inst, (ptr, addressof(info)), "eventMode", expect=ok)
+        self.call("fmi2SetContinuousStates", inst, (ptr, x, n), "eventMode", expect=err)
+        self.call("fmi2EnterContinuousTimeMode", inst, (ptr,), "", expect=ok)
+        self.call("fmi2GetContinuousStates", inst, (ptr, x, n), "", expect=ok)
+        t, h = 0.0, self.info.step_size
+        saved = c_void_p()
+        for k in range(rng.randint(5, 40)):
+            r = rng.random()
+            if r < 0.05:
+                self.call("fmi2NewDiscreteStates", inst, (ptr, addressof(info)),
+                          "continuousTimeMode", expect=err)
+            elif r < 0.1:
+                self.call("fmi2SetContinuousStates", inst, (ptr, x, rng.choice([0, n - 1, n + 1])),
+                          "wrong length", expect=err)
+            elif r < 0.13:
+                bad = (c_double * n)(*x)
+                bad[rng.randrange(n)] = rng.choice([NAN, INF, -INF])
+                self.call("fmi2SetContinuousStates", inst, (ptr, bad, n), "non-finite", expect=err)
+            elif r < 0.16:
+                self.call("fmi2SetTime", inst, (ptr, rng.choice([NAN, INF, -INF])), "non-finite",
+                          expect=err)
+            elif r < 0.19:
+                self.call("fmi2GetDerivatives", inst, (ptr, None, n), "derivatives=NULL",
+                          expect=err)
+            elif r < 0.22:
+                self.call("fmi2DoStep", inst, (ptr, t, h, 1), "a Co-Simulation call", expect=err)
+            elif r < 0.26 and not saved.value:
+                self.call("fmi2GetFMUstate", inst, (ptr, addressof(saved)), "", expect=ok)
+            elif r < 0.3 and saved.value:
+                self.call("fmi2SetFMUstate", inst, (ptr, saved), "", expect=ok)
+                self.call("fmi2GetContinuousStates", inst, (ptr, x, n), "", expect=ok)
+            # The natural step: explicit Euler.
+            self.call("fmi2SetTime", inst, (ptr, t), "", expect=ok)
+            status = self.call("fmi2GetDerivatives", inst, (ptr, dx, n), "", expect=ok)[0]
+            if status != ok:
+                break
+            for i in range(n):
+                x[i] += h * dx[i]
+            t += h
+            self.call("fmi2SetTime", inst, (ptr, t), "", expect=ok)
+            self.call("fmi2SetContinuousStates", inst, (ptr, x, n), "", expect=ok)
+            self.call("fmi2CompletedIntegratorStep", inst,
+                      (ptr, 1, addressof(flag), addressof(flag2)), "", expect=ok)
+            if flag.value or flag2.value:
+                self.finding("oracle", "fmi2CompletedIntegratorStep", "asked for an event", flag.value)
+        self.call("fmi2EnterEventMode", inst, (ptr,), "", expect=ok)
+        self.call("fmi2Terminate", inst, (ptr,), "", expect=ok)
+        if saved.value:
+            self.call("fmi2FreeFMUstate", inst, (ptr, addressof(saved)), "", expect=ok)
+        self.call("fmi2FreeInstance", None, (ptr,), "c (Model Exchange)")
+        self.digest.update(b"me;")
+
     ACTIONS = (
         # (weight, method, argument)
         (8, "act_instantiate", None),
@@ -929,6 +1018,7 @@ class Sequence:
         (14, "act_do_step", None),
         (3, "act_get_status", None),
         (1, "act_platform", None),
+        (1, "act_model_exchange", None),
     )
 
     def run(self, n_calls: int):

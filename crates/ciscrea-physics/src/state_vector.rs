@@ -224,6 +224,37 @@ mod tests {
         vehicle
     }
 
+    /// Every derivative that moves when one state is perturbed is among the declared
+    /// dependencies on that state (the declaration may over-state, never miss). The FMU's
+    /// inputs are checked the same way from outside (tests/python/test_fmi3_model_exchange.py).
+    #[test]
+    fn a_perturbed_state_moves_only_declared_derivatives() {
+        let vehicle = moving_vehicle();
+        let mut dx0 = [0.0; STATE_COUNT];
+        vehicle.write_state_derivative(&mut dx0);
+        let x0 = vehicle.state().to_vector();
+        for k in 0..STATE_COUNT {
+            let mut x = x0;
+            x[k] += 1e-3 * x[k].abs().max(1.0);
+            let mut perturbed = vehicle.clone();
+            perturbed.read_state_vector(&x);
+            let mut dx = [0.0; STATE_COUNT];
+            perturbed.write_state_derivative(&mut dx);
+            for i in 0..STATE_COUNT {
+                if dx[i] != dx0[i] {
+                    assert!(
+                        derivative_dependencies(i).contains(&Dependency::State(k)),
+                        "the derivative of element {i} moves with element {k}, undeclared"
+                    );
+                }
+            }
+        }
+        // No derivative depends on the position.
+        for i in 0..STATE_COUNT {
+            assert!((0..3).all(|k| !derivative_dependencies(i).contains(&Dependency::State(k))));
+        }
+    }
+
     #[test]
     fn the_vector_round_trips_the_state() {
         let vehicle = moving_vehicle();

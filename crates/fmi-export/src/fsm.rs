@@ -13,6 +13,10 @@
 //! (there is no instance yet, or no more): fmi2Instantiate, fmi2GetTypesPlatform and
 //! fmi2GetVersion take no instance and are not in the table.
 //!
+//! FMI 3.0 uses the same table ([`crate::fmi3_api`]): each `fmi3*` function in the row of the
+//! FMI 2.0 function that does the same; fmi3GetNumberOfContinuousStates and
+//! fmi3GetNumberOfEventIndicators, which FMI 2.0 lacks, have rows of their own.
+//!
 //! Two deliberate readings of the spec are written down here, where they take effect:
 //! - fmi2FreeInstance is accepted in the fatal state too. The spec's table leaves it out
 //!   (fmi2Fatal means "no further call"), but it returns nothing, so refusing it could only
@@ -523,6 +527,16 @@ mod tests {
             assert!(allowed(f, State::InitializationMode), "{f:?} in initialization");
         }
         assert!(allowed(GetNominalsOfContinuousStates, State::Instantiated));
+    }
+
+    #[test]
+    fn the_fmi3_counts_exist_wherever_the_instance_is_usable() {
+        for f in [Function::GetNumberOfContinuousStates, Function::GetNumberOfEventIndicators] {
+            assert_eq!(f.interface(), Some(Interface::ModelExchange));
+            for state in State::ALL.into_iter().filter(|s| s.belongs_to(Interface::ModelExchange)) {
+                assert_eq!(allowed(f, state), state != State::Fatal, "{f:?} in {state:?}");
+            }
+        }
     }
 
     #[test]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CiscreaAuv" guid="{0a05a1a2-484e-5c19-940d-0f5bd745014d}" description="Ciscrea AUV: 6-DOF Fossen model (paper eqs. 1-7) with thruster saturation, dead zone and lag and an ocean current; internal RK4" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CiscreaAuv" guid="{80a8878e-6661-565d-9a79-a9d0f80228db}" description="Ciscrea AUV: 6-DOF Fossen model (paper eqs. 1-7) with thruster saturation, dead zone and lag and an ocean current; internal RK4" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="CiscreaAuv" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="CiscreaAuv" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -523,25 +523,25 @@
       <Unknown index="27" dependencies="6 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
-      <Unknown index="130"/>
-      <Unknown index="131"/>
-      <Unknown index="132"/>
-      <Unknown index="133"/>
-      <Unknown index="134"/>
-      <Unknown index="135"/>
-      <Unknown index="136"/>
-      <Unknown index="137"/>
-      <Unknown index="138"/>
-      <Unknown index="139"/>
+      <Unknown index="121" dependencies="105 106 107 108 109 110 111"/>
+      <Unknown index="122" dependencies="105 106 107 108 109 110 111"/>
+      <Unknown index="123" dependencies="105 106 107 108 109 110 111"/>
+      <Unknown index="124" dependencies="105 106 107 108 112 113 114"/>
+      <Unknown index="125" dependencies="105 106 107 108 112 113 114"/>
+      <Unknown index="126" dependencies="105 106 107 108 112 113 114"/>
+      <Unknown index="127" dependencies="105 106 107 108 112 113 114"/>
+      <Unknown index="128" dependencies="7 8 9 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="129" dependencies="7 8 9 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="130" dependencies="7 8 9 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="131" dependencies="7 8 9 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="132" dependencies="7 8 9 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="133" dependencies="7 8 9 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120"/>
+      <Unknown index="134" dependencies="1 115"/>
+      <Unknown index="135" dependencies="2 116"/>
+      <Unknown index="136" dependencies="3 117"/>
+      <Unknown index="137" dependencies="4 118"/>
+      <Unknown index="138" dependencies="5 119"/>
+      <Unknown index="139" dependencies="6 120"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="10"/>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="CiscreaAuv" instantiationToken="{0a05a1a2-484e-5c19-940d-0f5bd745014d}" description="Ciscrea AUV: 6-DOF Fossen model (paper eqs. 1-7) with thruster saturation, dead zone and lag and an ocean current; internal RK4" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="CiscreaAuv" instantiationToken="{80a8878e-6661-565d-9a79-a9d0f80228db}" description="Ciscrea AUV: 6-DOF Fossen model (paper eqs. 1-7) with thruster saturation, dead zone and lag and an ocean current; internal RK4" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="CiscreaAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="CiscreaAuv" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -171,41 +172,60 @@
     <Float64 name="state.thrust_4" valueReference="190" description="Delivered thrust of thruster 4 (the lag's state), N" causality="local" variability="continuous" initial="calculated" unit="N" nominal="14.71"/>
     <Float64 name="state.thrust_5" valueReference="191" description="Delivered thrust of thruster 5 (the lag's state), N" causality="local" variability="continuous" initial="calculated" unit="N" nominal="14.71"/>
     <Float64 name="state.thrust_6" valueReference="192" description="Delivered thrust of thruster 6 (the lag's state), N" causality="local" variability="continuous" initial="calculated" unit="N" nominal="14.71"/>
-    <Float64 name="der(state.x)" valueReference="193" description="Time derivative of state.x" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(state.y)" valueReference="194" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(state.z)" valueReference="195" description="Time derivative of state.z" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="der(state.q_w)" valueReference="196" description="Time derivative of state.q_w" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
-    <Float64 name="der(state.q_x)" valueReference="197" description="Time derivative of state.q_x" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
-    <Float64 name="der(state.q_y)" valueReference="198" description="Time derivative of state.q_y" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
-    <Float64 name="der(state.q_z)" valueReference="199" description="Time derivative of state.q_z" causality="local" variability="continuous" initial="calculated" unit="1/s"/>
-    <Float64 name="der(state.u)" valueReference="200" description="Time derivative of state.u" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="der(state.v)" valueReference="201" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="der(state.w)" valueReference="202" description="Time derivative of state.w" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="der(state.p)" valueReference="203" description="Time derivative of state.p" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(state.q)" valueReference="204" description="Time derivative of state.q" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(state.r)" valueReference="205" description="Time derivative of state.r" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
-    <Float64 name="der(state.thrust_1)" valueReference="206" description="Time derivative of state.thrust_1" causality="local" variability="continuous" initial="calculated" unit="N/s"/>
-    <Float64 name="der(state.thrust_2)" valueReference="207" description="Time derivative of state.thrust_2" causality="local" variability="continuous" initial="calculated" unit="N/s"/>
-    <Float64 name="der(state.thrust_3)" valueReference="208" description="Time derivative of state.thrust_3" causality="local" variability="continuous" initial="calculated" unit="N/s"/>
-    <Float64 name="der(state.thrust_4)" valueReference="209" description="Time derivative of state.thrust_4" causality="local" variability="continuous" initial="calculated" unit="N/s"/>
-    <Float64 name="der(state.thrust_5)" valueReference="210" description="Time derivative of state.thrust_5" causality="local" variability="continuous" initial="calculated" unit="N/s"/>
-    <Float64 name="der(state.thrust_6)" valueReference="211" description="Time derivative of state.thrust_6" causality="local" variability="continuous" initial="calculated" unit="N/s"/>
+    <Float64 name="der(state.x)" valueReference="193" description="Time derivative of state.x" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="174"/>
+    <Float64 name="der(state.y)" valueReference="194" description="Time derivative of state.y" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="175"/>
+    <Float64 name="der(state.z)" valueReference="195" description="Time derivative of state.z" causality="local" variability="continuous" initial="calculated" unit="m/s" derivative="176"/>
+    <Float64 name="der(state.q_w)" valueReference="196" description="Time derivative of state.q_w" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="177"/>
+    <Float64 name="der(state.q_x)" valueReference="197" description="Time derivative of state.q_x" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="178"/>
+    <Float64 name="der(state.q_y)" valueReference="198" description="Time derivative of state.q_y" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="179"/>
+    <Float64 name="der(state.q_z)" valueReference="199" description="Time derivative of state.q_z" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="180"/>
+    <Float64 name="der(state.u)" valueReference="200" description="Time derivative of state.u" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="181"/>
+    <Float64 name="der(state.v)" valueReference="201" description="Time derivative of state.v" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="182"/>
+    <Float64 name="der(state.w)" valueReference="202" description="Time derivative of state.w" causality="local" variability="continuous" initial="calculated" unit="m/s2" derivative="183"/>
+    <Float64 name="der(state.p)" valueReference="203" description="Time derivative of state.p" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="184"/>
+    <Float64 name="der(state.q)" valueReference="204" description="Time derivative of state.q" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="185"/>
+    <Float64 name="der(state.r)" valueReference="205" description="Time derivative of state.r" causality="local" variability="continuous" initial="calculated" unit="rad/s2" derivative="186"/>
+    <Float64 name="der(state.thrust_1)" valueReference="206" description="Time derivative of state.thrust_1" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="187"/>
+    <Float64 name="der(state.thrust_2)" valueReference="207" description="Time derivative of state.thrust_2" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="188"/>
+    <Float64 name="der(state.thrust_3)" valueReference="208" description="Time derivative of state.thrust_3" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="189"/>
+    <Float64 name="der(state.thrust_4)" valueReference="209" description="Time derivative of state.thrust_4" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="190"/>
+    <Float64 name="der(state.thrust_5)" valueReference="210" description="Time derivative of state.thrust_5" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="191"/>
+    <Float64 name="der(state.thrust_6)" valueReference="211" description="Time derivative of state.thrust_6" causality="local" variability="continuous" initial="calculated" unit="N/s" derivative="192"/>
     <Float64 name="time" valueReference="212" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="10" dependencies=""/>
-    <Output valueReference="11" dependencies=""/>
-    <Output valueReference="12" dependencies=""/>
-    <Output valueReference="13" dependencies=""/>
-    <Output valueReference="14" dependencies=""/>
-    <Output valueReference="15" dependencies=""/>
-    <Output valueReference="16" dependencies=""/>
-    <Output valueReference="17" dependencies=""/>
-    <Output valueReference="18" dependencies=""/>
-    <Output valueReference="19" dependencies=""/>
-    <Output valueReference="20" dependencies=""/>
-    <Output valueReference="21" dependencies=""/>
-    <Output valueReference="22" dependencies="1"/>
+    <Output valueReference="10" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="11" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="12" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="13" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="14" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="15" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="16" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="17" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="18" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="19" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="20" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="21" dependencies="174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <Output valueReference="22" dependencies="1 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <ContinuousStateDerivative valueReference="193" dependencies="177 178 179 180 181 182 183"/>
+    <ContinuousStateDerivative valueReference="194" dependencies="177 178 179 180 181 182 183"/>
+    <ContinuousStateDerivative valueReference="195" dependencies="177 178 179 180 181 182 183"/>
+    <ContinuousStateDerivative valueReference="196" dependencies="177 178 179 180 184 185 186"/>
+    <ContinuousStateDerivative valueReference="197" dependencies="177 178 179 180 184 185 186"/>
+    <ContinuousStateDerivative valueReference="198" dependencies="177 178 179 180 184 185 186"/>
+    <ContinuousStateDerivative valueReference="199" dependencies="177 178 179 180 184 185 186"/>
+    <ContinuousStateDerivative valueReference="200" dependencies="7 8 9 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <ContinuousStateDerivative valueReference="201" dependencies="7 8 9 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <ContinuousStateDerivative valueReference="202" dependencies="7 8 9 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <ContinuousStateDerivative valueReference="203" dependencies="7 8 9 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <ContinuousStateDerivative valueReference="204" dependencies="7 8 9 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <ContinuousStateDerivative valueReference="205" dependencies="7 8 9 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192"/>
+    <ContinuousStateDerivative valueReference="206" dependencies="1 187"/>
+    <ContinuousStateDerivative valueReference="207" dependencies="1 188"/>
+    <ContinuousStateDerivative valueReference="208" dependencies="1 189"/>
+    <ContinuousStateDerivative valueReference="209" dependencies="1 190"/>
+    <ContinuousStateDerivative valueReference="210" dependencies="1 191"/>
+    <ContinuousStateDerivative valueReference="211" dependencies="1 192"/>
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>
     <InitialUnknown valueReference="12"/>
@@ -219,5 +239,43 @@
     <InitialUnknown valueReference="20"/>
     <InitialUnknown valueReference="21"/>
     <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="174"/>
+    <InitialUnknown valueReference="175"/>
+    <InitialUnknown valueReference="176"/>
+    <InitialUnknown valueReference="177"/>
+    <InitialUnknown valueReference="178"/>
+    <InitialUnknown valueReference="179"/>
+    <InitialUnknown valueReference="180"/>
+    <InitialUnknown valueReference="181"/>
+    <InitialUnknown valueReference="182"/>
+    <InitialUnknown valueReference="183"/>
+    <InitialUnknown valueReference="184"/>
+    <InitialUnknown valueReference="185"/>
+    <InitialUnknown valueReference="186"/>
+    <InitialUnknown valueReference="187"/>
+    <InitialUnknown valueReference="188"/>
+    <InitialUnknown valueReference="189"/>
+    <InitialUnknown valueReference="190"/>
+    <InitialUnknown valueReference="191"/>
+    <InitialUnknown valueReference="192"/>
+    <InitialUnknown valueReference="193"/>
+    <InitialUnknown valueReference="194"/>
+    <InitialUnknown valueReference="195"/>
+    <InitialUnknown valueReference="196"/>
+    <InitialUnknown valueReference="197"/>
+    <InitialUnknown valueReference="198"/>
+    <InitialUnknown valueReference="199"/>
+    <InitialUnknown valueReference="200"/>
+    <InitialUnknown valueReference="201"/>
+    <InitialUnknown valueReference="202"/>
+    <InitialUnknown valueReference="203"/>
+    <InitialUnknown valueReference="204"/>
+    <InitialUnknown valueReference="205"/>
+    <InitialUnknown valueReference="206"/>
+    <InitialUnknown valueReference="207"/>
+    <InitialUnknown valueReference="208"/>
+    <InitialUnknown valueReference="209"/>
+    <InitialUnknown valueReference="210"/>
+    <InitialUnknown valueReference="211"/>
   </ModelStructure>
 </fmiModelDescription>

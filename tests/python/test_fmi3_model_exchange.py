@@ -29,6 +29,7 @@ from fmpy.validation import validate_fmu
 from conftest import fmu_path
 from test_fmi3 import ERROR, LOG_MESSAGE, OK, Raw, fmi3_path
 from test_model_exchange import (
+    CURRENT_NED,
     MANOEUVRE_SECONDS,
     OUTPUT_INTERVAL,
     STATE_COUNT,
@@ -80,23 +81,25 @@ def co_simulation_fmi3():
     result = simulate_fmu(
         str(fmi3_path(NAME)), fmi_type="CoSimulation", start_time=0.0,
         stop_time=float(MANOEUVRE_SECONDS), step_size=OUTPUT_INTERVAL,
-        output_interval=OUTPUT_INTERVAL, start_values=manoeuvre_parameters(),
+        output_interval=OUTPUT_INTERVAL, start_values=start_values_fmi3(),
         input=input_signal_fmi3(), output=pose_names())
     return split(result)
 
 
 def input_signal_fmi3():
-    """test_model_exchange's input with the commands as FMI 3.0's array `thruster_cmd`."""
+    """test_model_exchange's commands as FMI 3.0's array `thruster_cmd` (fmpy stacks all
+    continuous inputs into one table, so the constant current goes in as start values:
+    `start_values_fmi3`)."""
     signal = input_signal()
-    commands = np.column_stack([signal[n] for n in command_names()])
-    fields = [("time", np.float64), ("thruster_cmd", np.float64, (6,))]
-    fields += [(n, np.float64) for n in current_names()]
-    out = np.zeros(len(signal), dtype=fields)
+    out = np.zeros(len(signal), dtype=[("time", np.float64), ("thruster_cmd", np.float64, (6,))])
     out["time"] = signal["time"]
-    out["thruster_cmd"] = commands
-    for n in current_names():
-        out[n] = signal[n]
+    out["thruster_cmd"] = np.column_stack([signal[n] for n in command_names()])
     return out
+
+
+def start_values_fmi3():
+    """The manoeuvre's parameters and its constant current."""
+    return {**manoeuvre_parameters(), **dict(zip(current_names(), CURRENT_NED))}
 
 
 def split(result):
@@ -111,7 +114,7 @@ def test_fmi3_model_exchange_cvode_agrees_with_co_simulation():
         str(fmi3_path(NAME)), fmi_type="ModelExchange", solver="CVode",
         relative_tolerance=1e-8, start_time=0.0, stop_time=float(MANOEUVRE_SECONDS),
         output_interval=OUTPUT_INTERVAL, record_events=False,
-        start_values=manoeuvre_parameters(), input=input_signal_fmi3(), output=pose_names())
+        start_values=start_values_fmi3(), input=input_signal_fmi3(), output=pose_names())
     position, angle = differences(reference, split(result))
     travel = np.max(np.linalg.norm(reference[1], axis=1))
     print(f"\nFMI 3.0, 60 s manoeuvre, Model Exchange (fmpy CVode, rtol 1e-8) vs "
@@ -232,8 +235,9 @@ def test_the_fmi3_model_exchange_state_machine(tmp_path):
     assert raw.errors("fmi3DoStep is a Co-Simulation function")
     assert raw.dll.fmi3Terminate(i) == OK
     assert raw.dll.fmi3EnterEventMode(i) == ERROR
-    for s in (state, copy):
-        assert raw.dll.fmi3FreeFMUState(i, byref(s)) == OK
+    # Each FMU state is freed through the instance that made it.
+    assert raw.dll.fmi3FreeFMUState(i, byref(state)) == OK
+    assert raw.dll.fmi3FreeFMUState(j, byref(copy)) == OK
     raw.dll.fmi3FreeInstance(i)
     raw.dll.fmi3FreeInstance(j)
 
@@ -280,7 +284,6 @@ def fmi2_dependencies():
 
 def test_declared_dependencies_cover_every_observed_one(tmp_path):
     md, declared = fmi2_dependencies()
-    states = [md.modelVariables[0]] * 0
     by_name = {v.name: v for v in md.modelVariables}
     derivative_names = [u.variable.name for u in md.derivatives]
     states = [d[len("der("):-1] for d in derivative_names]
@@ -327,8 +330,8 @@ def test_declared_dependencies_cover_every_observed_one(tmp_path):
     unchanged = sum(len(declared[d] - observed[d]) for d in derivative_names)
     total = sum(len(declared[d]) for d in derivative_names)
     print(f"\ndependencies: {total} declared, all {total - unchanged} observed ones among "
-          f"them; {unchanged} declared but unchanged at the generic point (nu rows: M^-1 "
-          f"couples blocks the equations keep apart at this mass matrix)")
+          f"them; {unchanged} declared but unchanged at the generic point (the nu rows, "
+          f"declared as a block)")
 
 
 def test_fmi3_dependencies_are_the_fmi2_ones_by_name():

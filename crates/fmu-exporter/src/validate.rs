@@ -135,7 +135,7 @@ fn validate_variable(variable: &Variable) -> Result<(), ExportError> {
     let derivative = variable.derivative_of.is_some();
     if variable.dependencies.is_some() && causality != Causality::Output && !derivative {
         return refuse(
-            "declares dependencies but is neither an output nor a state derivative \
+            "declares dependencies but is not an output or a state derivative \
              (ModelStructure/Outputs and Derivatives, spec 2.2.8)"
                 .into(),
         );

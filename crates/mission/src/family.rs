@@ -204,9 +204,15 @@ fn circle_corner_radius(radius_m: f64) -> f64 {
     RADIUS_FIT * radius_m * (std::f64::consts::PI / CIRCLE_VERTICES as f64).cos()
 }
 
+/// The family's circle of radius R, one lap turning to `side` (+1 east, -1 west), in the
+/// path grammar.
+pub fn circle_path(radius_m: f64, side: f64) -> String {
+    inline(&circle_points(radius_m, side, 0), circle_corner_radius(radius_m))
+}
+
 fn circle(rng: &mut SplitMix64) -> String {
     let radius = rng.uniform(CIRCLE_RADIUS_M);
-    inline(&circle_points(radius, rng.sign(), 0), circle_corner_radius(radius))
+    circle_path(radius, rng.sign())
 }
 
 /// A lap of one circle and a lap of its mirror image, through the origin both times (the

@@ -9,6 +9,7 @@
 //! - [`plant`]: the plant parameters a mission varies ([`plant::PlantDraw`]);
 //! - [`family`]: the evaluation family, scenarios generated from a seed;
 //! - [`evaluation`]: the four strategies flown on a scenario at every bound;
+//! - [`robustness`]: (1b) at its nominally chosen speed and SMRC on wrong plants;
 //! - [`summary`]: the family's figures and ASCII histograms;
 //! - [`flight`]: the FMUs ([`Fmus`]), a [`Mission`] and the [`MissionLoop`] that flies it any
 //!   number of times through one [`cosim_master::Session`] (instantiated once, reset between
@@ -21,6 +22,7 @@ pub mod family;
 pub mod flight;
 pub mod metrics;
 pub mod plant;
+pub mod robustness;
 pub mod strategy;
 pub mod summary;
 

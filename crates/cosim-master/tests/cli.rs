@@ -25,16 +25,8 @@ fn run_connects_sets_parameters_and_writes_csv() {
     let lag = common::lag_fmu();
     let lag = lag.to_str().unwrap();
     let out = common::work_dir().join("cli-run.csv");
-    let (code, text) = cosim(&[
-        "run",
-        "--plant",
-        lag,
-        "--controller",
-        lag,
-        "--connect",
-        "controller.y -> plant.u",
-        "--param",
-        "controller.u=1",
+    let mut args = common::lag_loop_args(lag);
+    args.extend([
         "--param",
         "controller.T=0.5",
         "--step",
@@ -46,6 +38,7 @@ fn run_connects_sets_parameters_and_writes_csv() {
         "--out",
         out.to_str().unwrap(),
     ]);
+    let (code, text) = cosim(&args);
     assert_eq!(code, 0, "{text}");
     assert!(text.contains("10 steps of 0.1 s to t = 1 s (stop time)"), "{text}");
     let csv = std::fs::read_to_string(&out).unwrap();
@@ -108,21 +101,8 @@ fn read_csv(path: &std::path::Path) -> (String, Vec<Vec<f64>>) {
 fn lag_run(extra: &[&str], out: &std::path::Path) -> (i32, String) {
     let lag = common::lag_fmu();
     let lag = lag.to_str().unwrap();
-    let mut args = vec![
-        "run",
-        "--plant",
-        lag,
-        "--controller",
-        lag,
-        "--connect",
-        "controller.y -> plant.u",
-        "--param",
-        "controller.u=1",
-        "--record",
-        "controller.y,plant.y",
-        "--out",
-        out.to_str().unwrap(),
-    ];
+    let mut args = common::lag_loop_args(lag);
+    args.extend(["--record", "controller.y,plant.y", "--out", out.to_str().unwrap()]);
     args.extend_from_slice(extra);
     cosim(&args)
 }

@@ -23,16 +23,8 @@ fn start(out: &std::path::Path) -> Child {
     let lag = common::lag_fmu();
     let lag = lag.to_str().unwrap();
     Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .args(common::lag_loop_args(lag))
         .args([
-            "run",
-            "--plant",
-            lag,
-            "--controller",
-            lag,
-            "--connect",
-            "controller.y -> plant.u",
-            "--param",
-            "controller.u=1",
             "--step",
             &STEP_S.to_string(),
             "--stop",

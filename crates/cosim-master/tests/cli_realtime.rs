@@ -35,16 +35,8 @@ fn cosim() -> Command {
 fn run_args(step: &str, stop: &str, out: &Path) -> Vec<String> {
     let lag = common::lag_fmu();
     let lag = lag.to_str().unwrap();
-    [
-        "run",
-        "--plant",
-        lag,
-        "--controller",
-        lag,
-        "--connect",
-        "controller.y -> plant.u",
-        "--param",
-        "controller.u=1",
+    let mut args = common::lag_loop_args(lag);
+    args.extend([
         "--step",
         step,
         "--stop",
@@ -54,9 +46,8 @@ fn run_args(step: &str, stop: &str, out: &Path) -> Vec<String> {
         "controller.y,plant.y",
         "--out",
         out.to_str().unwrap(),
-    ]
-    .map(String::from)
-    .to_vec()
+    ]);
+    args.into_iter().map(String::from).collect()
 }
 
 fn text(output: &Output) -> (i32, String, String) {

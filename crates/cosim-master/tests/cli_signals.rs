@@ -199,16 +199,8 @@ fn a_signal_mid_run_keeps_the_rows_so_far_and_leaves_nothing() {
             let case = format!("run{signal}-{}", if twice { "twice" } else { "once" });
             let out = common::work_dir().join(format!("signals-{case}.csv"));
             let out_text = out.to_str().unwrap().to_string();
-            let mut args = vec![
-                "run",
-                "--plant",
-                lag,
-                "--controller",
-                lag,
-                "--connect",
-                "controller.y -> plant.u",
-                "--param",
-                "controller.u=1",
+            let mut args = common::lag_loop_args(lag);
+            args.extend([
                 "--step",
                 "0.01",
                 "--stop",
@@ -217,7 +209,7 @@ fn a_signal_mid_run_keeps_the_rows_so_far_and_leaves_nothing() {
                 "controller.y,plant.y",
                 "--out",
                 &out_text,
-            ];
+            ]);
             // Twice: the plant's step from t = 0.5 s sleeps 60 s, so both signals arrive
             // inside that fmi2DoStep and the second must end the process there, at once.
             // Once: the loop stops itself.

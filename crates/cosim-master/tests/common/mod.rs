@@ -133,3 +133,19 @@ pub fn lag_fmu() -> PathBuf {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| lag_fmu_with("lag.fmu", LAG_XML, "lag")).clone()
 }
+
+/// The start of the CLI tests' `cosim run`: the lag FMU `lag` as plant and controller, the
+/// controller's output into the plant's input, and the controller's input u = 1 (a unit step).
+pub fn lag_loop_args(lag: &str) -> Vec<&str> {
+    vec![
+        "run",
+        "--plant",
+        lag,
+        "--controller",
+        lag,
+        "--connect",
+        "controller.y -> plant.u",
+        "--param",
+        "controller.u=1",
+    ]
+}

@@ -11,7 +11,7 @@ use fmi_schema::{BaseType, Causality};
 
 use super::observer::{Observer, Row, RunSummary, StepInfo};
 use super::result::{SimulationResult, StopReason};
-use super::values::{Copies, Values};
+use super::values::{Copies, Sent, Values};
 use super::{CoSimulation, Order, Recording, StopCondition, VariablePath};
 use crate::description::Variable;
 use crate::error::{CoSimError, FailureStatus, FmuError, LogExcerpt};
@@ -110,6 +110,8 @@ pub struct Session {
     links: Vec<Vec<Link>>,
     /// The same links as runs of slice copies, for the steps.
     copies: Vec<Copies>,
+    /// The inputs each instance holds from the current run's steps ([`Sent`]).
+    sent: Vec<Sent>,
     columns: Vec<Column>,
     column_names: Vec<String>,
     until: Option<Until>,
@@ -306,6 +308,7 @@ impl Session {
             inputs,
             links,
             copies,
+            sent: vec![Sent::default(); count],
             row: vec![0.0; columns.len()],
             columns,
             column_names,
@@ -571,7 +574,7 @@ impl Session {
             return Ok(());
         }
         self.copies[member].apply(&mut self.inputs[member], &self.observed);
-        self.inputs[member].set(&mut self.instances[member])
+        self.inputs[member].set_changed(&mut self.instances[member], &mut self.sent[member])
     }
 
     /// The values of the recorded columns, into the row buffer.
@@ -590,6 +593,10 @@ impl Session {
         mut pacer: Option<Pacer<C>>,
         observer: &mut dyn Observer,
     ) -> Result<RunSummary, CoSimError> {
+        // Initialization set the inputs its own way (and fmi2Reset before it).
+        for sent in &mut self.sent {
+            sent.forget();
+        }
         self.fill_row();
         observer.row(&Row { time_s: start, step: None, values: &self.row });
         let mut summary = RunSummary {

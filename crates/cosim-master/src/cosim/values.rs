@@ -76,19 +76,100 @@ impl Values {
         }
         Ok(())
     }
+}
 
-    /// Writes every value to the instance (one call per non-empty type).
-    pub fn set(&self, instance: &mut Instance) -> Result<(), FmuError> {
-        if !self.real_vrs.is_empty() {
-            instance.set_real(&self.real_vrs, &self.real)?;
+/// The input values a run last set on one instance, per type, to skip a set that would
+/// change nothing: between two steps nothing but the master's own fmi2Set* writes an input
+/// (an FMU never changes its inputs, spec 2.1.7), so an instance still holds the values of
+/// the last fmi2Set* of the same references that returned fmi2OK. Kept only within one run's
+/// steps ([`Sent::forget`] before them: fmi2Reset, the start values and initialization set
+/// inputs the other ways), never across a call that failed or warned (the next one sets
+/// again), and compared bit for bit (-0.0 is not 0.0, a NaN is set again).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Sent {
+    real: Kept<f64>,
+    integer: Kept<i32>,
+    boolean: Kept<bool>,
+}
+
+/// The values of one type of the last fmi2Set*, if they are known to be the instance's.
+#[derive(Clone, Debug, Default)]
+struct Kept<T> {
+    values: Vec<T>,
+    valid: bool,
+}
+
+/// Equality of the bits of a value (for a Real, not `==`: 0.0 == -0.0, NaN != NaN).
+trait SameBits: Copy {
+    fn same_bits(self, other: Self) -> bool;
+}
+
+impl SameBits for f64 {
+    fn same_bits(self, other: f64) -> bool {
+        self.to_bits() == other.to_bits()
+    }
+}
+
+impl SameBits for i32 {
+    fn same_bits(self, other: i32) -> bool {
+        self == other
+    }
+}
+
+impl SameBits for bool {
+    fn same_bits(self, other: bool) -> bool {
+        self == other
+    }
+}
+
+impl<T: SameBits> Kept<T> {
+    /// The instance holds `values` already.
+    fn holds(&self, values: &[T]) -> bool {
+        self.valid
+            && self.values.len() == values.len()
+            && self.values.iter().zip(values).all(|(&a, &b)| a.same_bits(b))
+    }
+
+    /// Sets `values` through `set` unless the instance holds them already; keeps them if the
+    /// call returned fmi2OK.
+    fn set(
+        &mut self,
+        values: &[T],
+        instance: &mut Instance,
+        set: impl FnOnce(&mut Instance) -> Result<(), FmuError>,
+    ) -> Result<(), FmuError> {
+        if values.is_empty() || self.holds(values) {
+            return Ok(());
         }
-        if !self.integer_vrs.is_empty() {
-            instance.set_integer(&self.integer_vrs, &self.integer)?;
-        }
-        if !self.boolean_vrs.is_empty() {
-            instance.set_boolean(&self.boolean_vrs, &self.boolean)?;
+        self.valid = false;
+        set(instance)?;
+        if !instance.warned() {
+            self.values.clear();
+            self.values.extend_from_slice(values);
+            self.valid = true;
         }
         Ok(())
+    }
+}
+
+impl Sent {
+    /// Nothing is known of the instance's inputs.
+    pub fn forget(&mut self) {
+        self.real.valid = false;
+        self.integer.valid = false;
+        self.boolean.valid = false;
+    }
+}
+
+impl Values {
+    /// Writes every value to the instance (one call per non-empty type), but for the types
+    /// whose values it holds already ([`Sent`]).
+    pub fn set_changed(&self, instance: &mut Instance, sent: &mut Sent) -> Result<(), FmuError> {
+        sent.real.set(&self.real, instance, |i| i.set_real(&self.real_vrs, &self.real))?;
+        sent.integer
+            .set(&self.integer, instance, |i| i.set_integer(&self.integer_vrs, &self.integer))?;
+        sent.boolean
+            .set(&self.boolean, instance, |i| i.set_boolean(&self.boolean_vrs, &self.boolean))
     }
 }
 

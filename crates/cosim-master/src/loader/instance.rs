@@ -48,6 +48,8 @@ pub struct Instance {
     name: String,
     /// fmi2Fatal was returned: no more calls, not even fmi2FreeInstance (spec 2.1.3).
     fatal: bool,
+    /// The last call checked by [`Instance::check`] returned fmi2Warning (fmi3Warning).
+    warned: bool,
     /// Scratch for Boolean values (fmi2Boolean is a C int): grows once, then reused.
     booleans: Vec<fmi2::fmi2Boolean>,
     /// Held while the instance lives, for an FMU that allows one instance per process.
@@ -247,6 +249,7 @@ impl Instance {
             component,
             name: name.to_string(),
             fatal: false,
+            warned: false,
             booleans: Vec::new(),
             _once: once,
             _callbacks: callbacks,
@@ -298,6 +301,12 @@ impl Instance {
         &self.fmu.description
     }
 
+    /// Whether the last call that reached the FMU returned fmi2Warning (fmi3Warning): an
+    /// `Ok` of a value or step call is fmi2OK or that.
+    pub fn warned(&self) -> bool {
+        self.warned
+    }
+
     /// Removes and returns what the FMU logged since the last call (or error).
     pub fn take_log(&self) -> Vec<LogMessage> {
         self.log.take()
@@ -309,6 +318,7 @@ impl Instance {
     }
 
     fn check(&mut self, function: &'static str, status: fmi2::fmi2Status) -> Result<(), FmuError> {
+        self.warned = status == fmi2::fmi2Warning;
         match failure(status) {
             None => Ok(()),
             Some(status) => {

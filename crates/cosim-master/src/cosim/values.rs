@@ -84,7 +84,8 @@ impl Values {
 /// the last fmi2Set* of the same references that returned fmi2OK. Kept only within one run's
 /// steps ([`Sent::forget`] before them: fmi2Reset, the start values and initialization set
 /// inputs the other ways), never across a call that failed or warned (the next one sets
-/// again), and compared bit for bit (-0.0 is not 0.0, a NaN is set again).
+/// again), and compared bit for bit (-0.0 is not 0.0; a NaN is the same only with the same
+/// bits).
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Sent {
     real: Kept<f64>,
@@ -252,6 +253,17 @@ mod tests {
         };
         let b = Values { real: vec![20.0, 21.0], ..Values::default() };
         vec![a, b]
+    }
+
+    #[test]
+    fn kept_values_hold_only_the_same_bits_and_only_while_valid() {
+        let mut kept = Kept { values: vec![0.0, f64::NAN, 1.5], valid: true };
+        assert!(!kept.holds(&[0.0, 1.0, 1.5]), "another value");
+        assert!(!kept.holds(&[-0.0, f64::NAN, 1.5]), "-0.0 == 0.0 but its bits differ");
+        assert!(kept.holds(&[0.0, f64::NAN, 1.5]), "the same NaN bits");
+        assert!(!kept.holds(&[0.0, f64::NAN]), "another length");
+        kept.valid = false;
+        assert!(!kept.holds(&[0.0, f64::NAN, 1.5]), "forgotten");
     }
 
     #[test]

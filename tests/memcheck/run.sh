@@ -11,6 +11,10 @@
 #   tests/memcheck/run.sh longrun  [FMU...]  STEPS (default 1e7) steps of 1 ms of FirstOrder:
 #                                            every step accepted, final time STEPS * 1 ms +- 4 ulps
 #   tests/memcheck/run.sh all      [FMU...]  memcheck, memcheck-unload, growth, threads and longrun
+#   tests/memcheck/run.sh interfaces [FMU...] the other interfaces (interfaces.c): FMI 2.0 Model
+#                                            Exchange, FMI 3.0 Co-Simulation and Model Exchange,
+#                                            each under memcheck (kept, dlclosed) and in threads;
+#                                            the FMUs of dist/ and dist/fmi3/ by default
 #
 # Environment: LONGRUN_STEPS (default 10000000), MEMCHECK_CYCLES (100), MEMCHECK_STEPS (100),
 # GROWTH_STEPS1 / GROWTH_STEPS2 (1e5 / 1e6), THREADS (8), THREAD_STEPS (2000), WORK_DIR (a
@@ -24,6 +28,8 @@ mode="${1:-all}"
 shift || true
 if [[ $# -gt 0 ]]; then
     fmus=("$@")
+elif [[ "$mode" == interfaces ]]; then
+    fmus=("$repo"/dist/*.fmu "$repo"/dist/fmi3/*.fmu)
 else
     fmus=("$repo"/dist/*.fmu)
 fi
@@ -40,6 +46,9 @@ export RUST_BACKTRACE=0
 driver="$work/driver"
 gcc -std=c11 -O2 -g -Wall -Wextra -Werror -I"$repo/include" -o "$driver" "$here/driver.c" \
     -ldl -lm -lpthread
+interfaces="$work/interfaces"
+gcc -std=c11 -O2 -g -Wall -Wextra -Werror -I"$repo/include" -o "$interfaces" \
+    "$here/interfaces.c" -ldl -lm -lpthread
 
 # Limits (docs/robustness.md).
 cycles="${MEMCHECK_CYCLES:-100}"
@@ -151,18 +160,110 @@ run_one() {
     fi
 }
 
+# One line "KIND ID TOKEN BINDIR IN OUT H NX" per interface of an unpacked FMU that
+# interfaces.c drives (FMI 2.0 Model Exchange; FMI 3.0 Co-Simulation and Model Exchange).
+describe_interfaces() {
+    python3 - "$1/modelDescription.xml" <<'EOF'
+import sys
+import xml.etree.ElementTree as ET
+root = ET.parse(sys.argv[1]).getroot()
+exp = root.find("DefaultExperiment")
+h = exp.get("stepSize", "0.01") if exp is not None else "0.01"
+ins, outs = [], []
+if root.get("fmiVersion") == "3.0":
+    token, bindir = root.get("instantiationToken"), "x86_64-linux"
+    variables = list(root.find("ModelVariables"))
+    for v in variables:
+        if v.tag != "Float64":
+            continue
+        count = 1
+        for d in v.findall("Dimension"):
+            count *= int(d.get("start"))
+        entry = v.get("valueReference") + (f":{count}" if v.find("Dimension") is not None else "")
+        if v.get("causality") == "input":
+            ins.append(entry)
+        elif v.get("causality") == "output":
+            outs.append(entry)
+    nx = sum(1 for v in variables if v.get("derivative") is not None)
+    kinds = [("cs3", "CoSimulation", "0"), ("me3", "ModelExchange", str(nx))]
+else:
+    token, bindir = root.get("guid"), "linux64"
+    scalars = list(root.iter("ScalarVariable"))
+    for sv in scalars:
+        if next(iter(sv)).tag != "Real":
+            continue
+        if sv.get("causality") == "input":
+            ins.append(sv.get("valueReference"))
+        elif sv.get("causality") == "output":
+            outs.append(sv.get("valueReference"))
+    nx = sum(1 for sv in scalars if next(iter(sv)).get("derivative") is not None)
+    kinds = [("me2", "ModelExchange", str(nx))]
+for kind, element, states in kinds:
+    found = root.find(element)
+    if found is not None:
+        print(kind, found.get("modelIdentifier"), token, bindir, ",".join(ins) or "-",
+              ",".join(outs) or "-", h, states)
+EOF
+}
+
+# interfaces.c's checks of every interface of one FMU that driver.c does not drive.
+run_interfaces() {
+    local fmu="$1" dir name kind id token bindir in out h nx lib any=0
+    name="$(basename "$(dirname "$fmu")")-$(basename "$fmu" .fmu)"
+    dir="$work/$name"
+    rm -rf "$dir" && mkdir -p "$dir/resources"
+    python3 -c 'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])' "$fmu" "$dir"
+    while read -r kind id token bindir in out h nx; do
+        any=1
+        lib="$dir/binaries/$bindir/$id.so"
+        for unload in kept unload; do
+            local log="$work/$name.$kind.valgrind-$unload.txt" env_unload=()
+            [[ "$unload" == unload ]] && env_unload=(env DRIVER_DLCLOSE=1)
+            echo "== interfaces memcheck $kind $id: $cycles cycles of $cycle_steps steps of $h s (library $unload)"
+            if "${env_unload[@]}" valgrind --leak-check=full --errors-for-leak-kinds="$lost_kinds" \
+                --show-leak-kinds="$lost_kinds" --keep-debuginfo=yes --error-exitcode=1 \
+                --log-file="$log" "$interfaces" "$kind" cycles "$lib" "$token" "$dir/resources" \
+                "$cycles" "$cycle_steps" "$h" "$in" "$out" "$nx" \
+                && grep -q "ERROR SUMMARY: 0 errors" "$log" \
+                && ! grep -E "(definitely|indirectly|possibly) lost: [1-9]" "$log" >/dev/null; then
+                echo "interfaces memcheck $kind $id: PASS (library $unload)"
+            else
+                echo "interfaces memcheck $kind $id: FAIL (library $unload)"
+                sed -n -E '/(definitely|indirectly|possibly) lost in/,/^==[0-9]*== $/p' "$log" | head -60
+                failures=$((failures + 1))
+            fi
+            grep -E "total heap usage|All heap blocks were freed|definitely lost:|indirectly lost:|possibly lost:|ERROR SUMMARY" \
+                "$log" | sed -E "s/^==[0-9]+== +/  valgrind: /" || true
+        done
+        echo "== interfaces threads $kind $id: $threads instances x $thread_steps steps"
+        if "$interfaces" "$kind" threads "$lib" "$token" "$dir/resources" "$threads" \
+            "$thread_steps" "$h" "$in" "$out" "$nx"; then
+            echo "interfaces threads $kind $id: PASS"
+        else
+            echo "interfaces threads $kind $id: FAIL"; failures=$((failures + 1))
+        fi
+    done < <(describe_interfaces "$dir")
+    if [[ $any == 0 ]]; then
+        echo "== interfaces $name: none besides FMI 2.0 Co-Simulation (memcheck and threads drive that)"
+    fi
+}
+
 case "$mode" in
-    memcheck | memcheck-unload)
+    memcheck | memcheck-unload | interfaces)
         if ! command -v valgrind >/dev/null; then
             echo "valgrind is not installed (Debian: apt-get install valgrind)" >&2
             exit 3
         fi ;;
     growth | threads | longrun | all) ;;
-    *) echo "usage: $0 memcheck|memcheck-unload|growth|threads|longrun|all [FMU...]" >&2; exit 2 ;;
+    *) echo "usage: $0 memcheck|memcheck-unload|growth|threads|longrun|all|interfaces [FMU...]" >&2; exit 2 ;;
 esac
 
 for fmu in "${fmus[@]}"; do
-    run_one "$fmu"
+    if [[ "$mode" == interfaces ]]; then
+        run_interfaces "$fmu"
+    else
+        run_one "$fmu"
+    fi
 done
 if [[ $failures -gt 0 ]]; then
     echo "run.sh $mode: $failures checks FAILED"

@@ -115,3 +115,47 @@ def test_long_run_no_time_drift(tmp_path):
     assert expected == 1e4
     assert abs(final - expected) <= 4 * math.ulp(expected)
 
+
+
+# The interfaces besides FMI 2.0 Co-Simulation, per FMU of dist/, that tests/memcheck/
+# interfaces.c drives (run.sh interfaces): FMI 2.0 Model Exchange, FMI 3.0 Co-Simulation and
+# FMI 3.0 Model Exchange.
+INTERFACES = [
+    ("CiscreaAuv", ["me2"]),
+    ("fmi3/CiscreaAuv", ["cs3", "me3"]),
+    ("fmi3/SmrcController", ["cs3"]),
+    ("fmi3/FirstOrder", ["cs3"]),
+]
+# Cycles under valgrind per interface: fewer than the Co-Simulation check's 100, as each FMU
+# runs up to two interfaces twice (library kept, dlclosed); a leak per cycle shows in any.
+INTERFACE_CYCLES = 20
+THREADS = 8
+
+
+@pytest.mark.parametrize("name,kinds", INTERFACES)
+def test_other_interfaces_memcheck_and_threads(name, kinds, tmp_path):
+    """Each interface under valgrind memcheck (instantiate, initialize, 100 steps with the
+    inputs set and the outputs read -- Model Exchange: the importer's own Euler steps on the
+    FMU's states and derivatives, an event iteration half-way -- an FMU state round trip,
+    refused calls, terminate, free), with the library kept and dlclosed, and 8 instances in 8
+    threads bit-identical to each run alone."""
+    require_valgrind()
+    out = run("interfaces", fmu_path(name), tmp_path,
+              MEMCHECK_CYCLES=str(INTERFACE_CYCLES), THREADS=str(THREADS))
+    ident = name.split("/")[-1]
+    for kind in kinds:
+        for library in ("kept", "unload"):
+            assert f"interfaces memcheck {kind} {ident}: PASS (library {library})" in out, out
+        assert f"interfaces threads {kind} {ident}: PASS" in out, out
+    assert out.count("interfaces memcheck ") == 2 * 2 * len(kinds), "one header, one verdict"
+    assert out.count(f"cycles: {INTERFACE_CYCLES} cycles of 100 steps") == 2 * len(kinds), out
+    assert out.count("ERROR SUMMARY: 0 errors") == 2 * len(kinds), out
+    assert not re.search(r"(definitely|indirectly|possibly) lost: [1-9]", out), out
+    threads = re.findall(r"threads: (\d+) instances x \d+ steps x (\d+) outputs: (\d+) differ "
+                         r"from the run alone; (\d+) of (\d+) traces differ", out)
+    assert len(threads) == len(kinds), out
+    for instances, outputs, differ, traces, others in threads:
+        assert int(instances) == THREADS and int(outputs) > 0
+        assert int(differ) == 0, out
+        # The instances really ran different inputs: otherwise the comparison proves less.
+        assert int(traces) == int(others) == THREADS - 1, out

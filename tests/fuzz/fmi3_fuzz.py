@@ -353,24 +353,28 @@ class Sequence3(base.Sequence):
         status, _ = self.call(name, inst, (c, vr_ptr, n, val_ptr, nv),
                               f"vr={vrs} ({vr_desc}) {nv_desc} values={val_desc}{desc_values}",
                               expect=ERROR if refuse else None)
+        if type_ == "Float64" and any(self.ctx.size_of.get(v, 1) > 1 for v in vrs):
+            # Calls naming an array variable, counted apart (the test asserts they succeed).
+            label = F3.STATUS_NAMES[status] if 0 <= status < 5 else str(status)
+            self.statuses[f"{name} (array, nValues {'right' if nv == right else 'wrong'})"][label] += 1
         if type_ == "String" and not setter and status == OK and not val_bad:
             for i in range(nv):
                 if not values[i]:
                     self.finding("oracle", name, f"fmi3OK with value[{i}] NULL: vr={vrs}", status)
 
     def good_real(self, vrs, i):
-        """An in-range value for element i of a natural fmi3SetFloat64."""
+        """An in-range value for element i of a natural fmi3SetFloat64: within the
+        variable's bounds and [-1, 1] (or up to twice a positive minimum)."""
         k = 0
         for v in vrs:
-            size = self.ctx.size_of.get(v, 1)
-            if i < k + size:
+            k += self.ctx.size_of.get(v, 1)
+            if i < k:
                 var = self.ctx.vars_by_vr.get(("Real", v))
                 lo = var.min if var is not None and var.min is not None else -1.0
                 hi = var.max if var is not None and var.max is not None else 1.0
-                lo, hi = max(lo, -1.0), min(hi, 1.0) if hi > lo else hi
-                return self.rng.uniform(lo, max(hi, lo)) if var is None or var.min is None or var.min <= 0 \
-                    else var.min * self.rng.uniform(1.0, 2.0)
-            k += size
+                if lo > 0:
+                    return lo * self.rng.uniform(1.0, 2.0)
+                return self.rng.uniform(max(lo, -1.0), min(hi, 1.0))
         return 0.0
 
     def act_get(self, type_):

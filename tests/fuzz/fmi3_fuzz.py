@@ -359,7 +359,7 @@ class Sequence3(base.Sequence):
             self.statuses[f"{name} (array, nValues {'right' if nv == right else 'wrong'})"][label] += 1
         if type_ == "String" and not setter and status == OK and not val_bad:
             for i in range(nv):
-                if not values[i]:
+                if values[i] is None:  # b"" (an empty string) is fine
                     self.finding("oracle", name, f"fmi3OK with value[{i}] NULL: vr={vrs}", status)
 
     def good_real(self, vrs, i):

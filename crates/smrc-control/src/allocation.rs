@@ -72,9 +72,15 @@ impl Allocator {
         })
     }
 
-    pub fn allocate(&self, wrench: &Wrench) -> Allocation {
+    /// The demands u = B_c^+ tau_d / thrust_max before saturation and dead-zone
+    /// compensation, thruster 1 first, 1 (linear in the wrench).
+    pub fn demand(&self, wrench: &Wrench) -> [f64; THRUSTER_COUNT] {
         let tau = Vector4::new(wrench.surge_n, wrench.sway_n, wrench.heave_n, wrench.yaw_n_m);
-        let demand = self.command_per_wrench * tau;
+        (self.command_per_wrench * tau).into()
+    }
+
+    pub fn allocate(&self, wrench: &Wrench) -> Allocation {
+        let demand = nalgebra::SVector::<f64, THRUSTER_COUNT>::from(self.demand(wrench));
         let peak_demand = demand.amax();
         let d = self.dead_zone_compensation;
         let commands = std::array::from_fn(|i| {

@@ -11,7 +11,7 @@ use crate::allocation::{Allocator, RankDeficient};
 use crate::params::{ControllerParams, ParamError};
 use crate::path::Path;
 use crate::preview::speed_limit_m_s;
-use crate::smrc::{ConstraintInputs, SmrcState};
+use crate::smrc::{ConstraintInputs, SmrcState, thrust_speed_change_m_s};
 use crate::tracking::{Measurement, Reference, pd_wrench};
 
 /// Below this error norm, m, d||e||/dt is taken as ||d e/dt|| (the norm's one-sided rate at 0).
@@ -143,25 +143,42 @@ impl Controller {
             heading_rad: sample.heading_rad,
             heading_rate_rad_s: sample.heading_rate_rad_per_m * lambda_dot,
         };
-        let allocation =
-            self.allocator.allocate(&pd_wrench(&self.params.gains, &reference, measured));
+        let gains = &self.params.gains;
+        let allocation = self.allocator.allocate(&pd_wrench(gains, &reference, measured));
+        // The demands are affine in lambda_dot (velocity and yaw-rate feed-forward): their
+        // rate b_i is the difference at lambda_dot + 1 m/s.
+        let faster = Reference {
+            velocity_m_s: sample.tangent * (lambda_dot + 1.0),
+            heading_rate_rad_s: sample.heading_rate_rad_per_m * (lambda_dot + 1.0),
+            ..reference
+        };
+        let demand = self.allocator.demand(&pd_wrench(gains, &reference, measured));
+        let demand_faster = self.allocator.demand(&pd_wrench(gains, &faster, measured));
+        let per_speed: [f64; THRUSTER_COUNT] = std::array::from_fn(|i| demand_faster[i] - demand[i]);
 
         // d||e||/dt from the velocities: e_dot = p_d' lambda_dot - R nu_1, and
         // d||e||/dt = e . e_dot / ||e|| (no differencing lag, no noise amplification by 1/T_s).
         let error = sample.position_m - measured.position_m;
         let error_rate = reference.velocity_m_s - measured.ned_velocity_m_s();
         let error_norm = error.norm();
-        let error_norm_rate = if error_norm > ERROR_NORM_FLOOR_M {
-            error.dot(&error_rate) / error_norm
+        let (error_norm_rate, error_along_tangent) = if error_norm > ERROR_NORM_FLOOR_M {
+            (error.dot(&error_rate) / error_norm, error.dot(&sample.tangent) / error_norm)
         } else {
-            error_rate.norm()
+            (error_rate.norm(), 0.0)
         };
-        let sigma = smrc.sigma(&ConstraintInputs {
+        let inputs = ConstraintInputs {
             error_norm_m: error_norm,
             error_norm_rate_m_s: error_norm_rate,
             peak_command: allocation.peak_demand,
-        });
-        let w = smrc.switching(sigma);
+            error_along_tangent,
+            thrust_speed_change_m_s: thrust_speed_change_m_s(
+                &demand,
+                &per_speed,
+                smrc.thrust_margin,
+            ),
+        };
+        let sigma = smrc.sigma(&inputs);
+        let w = smrc.conditioning(&inputs, lambda_dot, self.params.sample_period_s);
         let at_end = lambda >= self.path.length_m();
         let output = ControllerOutput {
             thruster_cmd: allocation.commands,

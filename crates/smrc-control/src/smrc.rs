@@ -34,6 +34,33 @@ pub struct ConstraintInputs {
     pub error_norm_rate_m_s: f64,
     /// max_i |u_i| of the allocation before saturation, 1.
     pub peak_command: f64,
+    /// c = e . p_d'(lambda) / ||e||: how much of d||e||/dt the reference's own speed makes,
+    /// d(d||e||/dt)/d(lambda_dot) (1 when the vehicle lags straight behind the reference), 1.
+    pub error_along_tangent: f64,
+    /// The largest change of lambda_dot, m/s, after which every demand u_i + b_i dlambda_dot
+    /// is within u_margin ([`thrust_speed_change_m_s`]); None when no change is.
+    pub thrust_speed_change_m_s: Option<f64>,
+}
+
+/// The largest change x of lambda_dot, m/s, with |u_i + b_i x| <= u_margin for every
+/// thruster, u_i the demands and b_i = du_i / d lambda_dot (the PD's velocity and yaw-rate
+/// feed-forward, the demand being affine in lambda_dot); None when no x does, or when only
+/// a faster reference would (braking is what the conditioning can do); infinite when no
+/// demand depends on lambda_dot and all are within the margin.
+pub fn thrust_speed_change_m_s(demand: &[f64], per_speed: &[f64], margin: f64) -> Option<f64> {
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for (&u, &b) in demand.iter().zip(per_speed) {
+        if b == 0.0 {
+            if u.abs() > margin {
+                return None;
+            }
+            continue;
+        }
+        let (a, c) = ((-margin - u) / b, (margin - u) / b);
+        lo = lo.max(a.min(c));
+        hi = hi.min(a.max(c));
+    }
+    (lo <= hi && lo <= 0.0).then_some(hi)
 }
 
 /// The path parameter and its speed: the conditioning loop's state.
@@ -87,6 +114,50 @@ impl SmrcParams {
     /// w = 0 while sigma >= 0, -W when sigma < 0; always 0 with SMRC off, m/s.
     pub fn switching(&self, sigma: f64) -> f64 {
         if self.enabled && sigma < 0.0 { -self.switch_amplitude_m_s } else { 0.0 }
+    }
+
+    /// w of the sample (docs/smrc.md, "Where ours differs": the equivalent control of the
+    /// sample). The switching bounded by the equivalent control: w = clamp(w_eq, -W, 0),
+    /// w_eq the w whose exact filter step brings lambda_dot to the speed lambda_dot* at which
+    /// the parts of the constraints that the reference's own speed moves at once are at their
+    /// limits (Utkin's discrete-time sliding mode: the discontinuous action limited to what one
+    /// sample needs). sigma_e depends on lambda_dot through the lead term,
+    /// d sigma_e / d lambda_dot = -k_sigma c, so sigma_e = 0 at lambda_dot_k + sigma_e /
+    /// (k_sigma c); the demands through the PD's velocity feed-forward, u_i + b_i dlambda_dot
+    /// (`thrust_speed_m_s`). lambda_dot* is the smaller. Where a constraint's direct part
+    /// can not be used (c <= 0 or k_sigma = 0: the vehicle ahead of, or beside, its
+    /// reference; no speed change brings every demand within u_margin), that constraint
+    /// switches plainly: -W while it is violated. Always 0 with SMRC off.
+    pub fn conditioning(
+        &self,
+        inputs: &ConstraintInputs,
+        lambda_dot_m_s: f64,
+        sample_period_s: f64,
+    ) -> f64 {
+        if !self.enabled {
+            return 0.0;
+        }
+        let mut speed = f64::INFINITY;
+        let mut plain_violation = false;
+        let sigma_e = self.sigma_error(inputs);
+        let gain = self.sigma_lead_time_s * inputs.error_along_tangent;
+        if gain > 0.0 {
+            speed = speed.min(lambda_dot_m_s + sigma_e / gain);
+        } else {
+            plain_violation |= sigma_e < 0.0;
+        }
+        if self.thrust_margin_enabled {
+            match inputs.thrust_speed_change_m_s {
+                Some(change) => speed = speed.min(lambda_dot_m_s + change),
+                None => plain_violation |= inputs.peak_command > self.thrust_margin,
+            }
+        }
+        if plain_violation {
+            return -self.switch_amplitude_m_s;
+        }
+        let decay = libm::exp(-self.filter_bandwidth_per_s * sample_period_s);
+        let w_eq = (speed - lambda_dot_m_s * decay) / (1.0 - decay) - self.speed_nominal_m_s;
+        w_eq.clamp(-self.switch_amplitude_m_s, 0.0)
     }
 
     /// One sample of steps 3 and 4: with target = speed_nominal + w, the exact solution of
@@ -172,7 +243,13 @@ mod tests {
     fn sigma_is_the_smallest_enabled_constraint() {
         let mut p = params();
         let inputs =
-            ConstraintInputs { error_norm_m: 0.1, error_norm_rate_m_s: 0.1, peak_command: 0.95 };
+            ConstraintInputs {
+            error_norm_m: 0.1,
+            error_norm_rate_m_s: 0.1,
+            peak_command: 0.95,
+            error_along_tangent: 1.0,
+            thrust_speed_change_m_s: None,
+        };
         // 0.25 - 0.1 - 0.5 * 0.1 = 0.1
         assert!((p.sigma(&inputs) - 0.1).abs() < 1e-15);
         p.thrust_margin_enabled = true;
@@ -196,5 +273,88 @@ mod tests {
         let next = p.advance(&s, 0.0, 0.1, 10.0, 0.25);
         assert_eq!(next.lambda_dot_m_s, 0.25);
         assert!((next.lambda_m - 1.025).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_equivalent_control_brings_sigma_e_to_zero_in_one_sample() {
+        // e_max 0.25, k_sigma 0.5, c = 1, ||e|| = 0.2, rate 0.2: sigma_e = 0.25 - 0.2 - 0.1 =
+        // -0.05. lambda_dot* = 0.8 - 0.05 / 0.5 = 0.7; with d = e^{-0.2} the target speed is
+        // (0.7 - 0.8 d) / (1 - d) and w_eq = that - 1.
+        let p = params();
+        let inputs = ConstraintInputs {
+            error_norm_m: 0.2,
+            error_norm_rate_m_s: 0.2,
+            peak_command: 0.5,
+            error_along_tangent: 1.0,
+            thrust_speed_change_m_s: Some(f64::INFINITY),
+        };
+        let d = (-0.2f64).exp();
+        let w_eq = (0.7 - 0.8 * d) / (1.0 - d) - 1.0;
+        assert!(w_eq > -2.0 && w_eq < 0.0);
+        let w = p.conditioning(&inputs, 0.8, 0.1);
+        assert!((w - w_eq).abs() < 1e-12);
+        let next = p.advance(&SmrcState { lambda_m: 0.0, lambda_dot_m_s: 0.8 }, w, 0.1, 10.0, 9.0);
+        assert!((next.lambda_dot_m_s - 0.7).abs() < 1e-12);
+        // A far larger violation: the full -W; a large margin: 0.
+        let far = ConstraintInputs { error_norm_m: 1.0, ..inputs };
+        assert_eq!(p.conditioning(&far, 0.8, 0.1), -2.0);
+        let near = ConstraintInputs { error_norm_m: 0.0, error_norm_rate_m_s: 0.0, ..inputs };
+        assert_eq!(p.conditioning(&near, 0.8, 0.1), 0.0);
+    }
+
+    #[test]
+    fn saturation_and_a_vehicle_ahead_get_the_plain_switching() {
+        let mut p = params();
+        let inputs = ConstraintInputs {
+            error_norm_m: 0.2,
+            error_norm_rate_m_s: 0.2,
+            peak_command: 0.5,
+            error_along_tangent: -0.5,
+            thrust_speed_change_m_s: Some(f64::INFINITY),
+        };
+        // c < 0: sigma_e = -0.05 < 0 gives -W.
+        assert_eq!(p.conditioning(&inputs, 0.8, 0.1), -2.0);
+        // The thrust margin violated with the error well inside: -W.
+        p.thrust_margin_enabled = true;
+        let saturated = ConstraintInputs {
+            error_norm_m: 0.0,
+            error_norm_rate_m_s: 0.0,
+            peak_command: 0.95,
+            error_along_tangent: 1.0,
+            thrust_speed_change_m_s: None,
+        };
+        assert_eq!(p.conditioning(&saturated, 0.8, 0.1), -2.0);
+        p.enabled = false;
+        assert_eq!(p.conditioning(&saturated, 0.8, 0.1), 0.0);
+    }
+
+    #[test]
+    fn the_thrust_speed_change_keeps_every_demand_within_the_margin() {
+        // u = [0.5, 1.2, -0.9], b = [1, 2, -1] per m/s, margin 1: thruster 2 needs
+        // x <= (1 - 1.2) / 2 = -0.1 (and >= -1.1), thruster 1 x in [-1.5, 0.5], thruster 3
+        // |-0.9 - x| <= 1: x in [-1.9, 0.1]. The largest: -0.1.
+        let x = thrust_speed_change_m_s(&[0.5, 1.2, -0.9], &[1.0, 2.0, -1.0], 1.0).unwrap();
+        assert!((x + 0.1).abs() < 1e-12);
+        // A demand beyond the margin that the speed does not move: no change helps.
+        assert_eq!(thrust_speed_change_m_s(&[1.2, 0.0], &[0.0, 1.0], 1.0), None);
+        // Only a faster reference would help: None (braking is the conditioning's action).
+        assert_eq!(thrust_speed_change_m_s(&[-1.2], &[1.0], 1.0), None);
+        assert_eq!(thrust_speed_change_m_s(&[0.3], &[0.0], 1.0), Some(f64::INFINITY));
+    }
+
+    #[test]
+    fn the_thrust_part_limits_the_speed_in_one_sample() {
+        let mut p = params();
+        p.thrust_margin_enabled = true;
+        let inputs = ConstraintInputs {
+            error_norm_m: 0.0,
+            error_norm_rate_m_s: 0.0,
+            peak_command: 1.2,
+            error_along_tangent: 1.0,
+            thrust_speed_change_m_s: Some(-0.1),
+        };
+        let w = p.conditioning(&inputs, 0.8, 0.1);
+        let next = p.advance(&SmrcState { lambda_m: 0.0, lambda_dot_m_s: 0.8 }, w, 0.1, 10.0, 9.0);
+        assert!((next.lambda_dot_m_s - 0.7).abs() < 1e-12);
     }
 }

@@ -40,6 +40,11 @@ pub const DEFAULT_E_MAX_M: f64 = 0.25;
 /// speed_nominal, m/s: about the vehicle's top surge speed (1.029 m/s, paper Table 1).
 pub const DEFAULT_SPEED_NOMINAL_M_S: f64 = 1.0;
 
+/// The largest u_margin accepted, 1: a demand of twice full thrust. Above 1 the conditioning
+/// tolerates a demand the thrusters clip (a short saturation the PD rides through, as the
+/// fixed speeds do) and acts only on a larger one; beyond 2 sigma_u would hardly ever act.
+pub const MAX_THRUST_MARGIN: f64 = 2.0;
+
 /// The tuned defaults (see `docs/smrc.md`, "Tuning": the sweep on the benchmark path).
 pub mod tuned {
     /// Horizontal PD: chosen by the sweep (grid Kp 60-480 N/m, Kd 60-120 N s/m). Stiffer
@@ -146,8 +151,8 @@ impl ControllerParams {
             (
                 "thrust_margin",
                 s.thrust_margin,
-                s.thrust_margin > 0.0 && s.thrust_margin <= 1.0,
-                "in (0, 1]",
+                s.thrust_margin > 0.0 && s.thrust_margin <= MAX_THRUST_MARGIN,
+                "in (0, 2] (MAX_THRUST_MARGIN)",
             ),
             (
                 "kp_horizontal",

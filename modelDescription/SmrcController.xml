@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SmrcController" guid="{80764862-8098-583a-b3f0-ac7e02567701}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SmrcController" guid="{e3c368cd-bd8d-5747-983a-f2bb6169a122}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SmrcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -197,10 +197,10 @@
       <Real unit="N.m.s/rad" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="thrust_margin" valueReference="215" description="u_margin: sigma_u = u_margin - max_i |u_i| (used when thrust_margin_enabled)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" start="1.2"/>
     </ScalarVariable>
     <ScalarVariable name="preview_error_fraction" valueReference="217" description="k_e: the curvature preview's share of e_max for the PD's acceleration lag (0: off)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.5"/>
+      <Real unit="1" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="dead_zone_compensation" valueReference="216" description="Width of the plant dead zone the allocation compensates (0: off)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.05"/>

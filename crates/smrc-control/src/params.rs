@@ -66,13 +66,13 @@ pub mod tuned {
     pub const SIGMA_LEAD_TIME_S: f64 = 0.5;
     /// k_e of the curvature preview: the fraction of e_max the PD's acceleration lag may
     /// take (docs/smrc.md, "Tuning"), 1.
-    pub const PREVIEW_ERROR_FRACTION: f64 = 0.5;
+    pub const PREVIEW_ERROR_FRACTION: f64 = 0.6;
     /// k_u of the curvature preview: the share of the layout's horizontal force it plans
     /// with (docs/smrc.md, "Tuning"), 1.
     pub const PREVIEW_THRUST_FRACTION: f64 = 0.5;
     /// u_margin of sigma_u (on by default: the paper's SMRC conditions the reference on
     /// the error bound and on the actuators' saturation), 1.
-    pub const THRUST_MARGIN: f64 = 1.0;
+    pub const THRUST_MARGIN: f64 = 1.2;
 }
 
 impl Default for ControllerParams {

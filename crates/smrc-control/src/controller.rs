@@ -154,7 +154,8 @@ impl Controller {
         };
         let demand = self.allocator.demand(&pd_wrench(gains, &reference, measured));
         let demand_faster = self.allocator.demand(&pd_wrench(gains, &faster, measured));
-        let per_speed: [f64; THRUSTER_COUNT] = std::array::from_fn(|i| demand_faster[i] - demand[i]);
+        let per_speed: [f64; THRUSTER_COUNT] =
+            std::array::from_fn(|i| demand_faster[i] - demand[i]);
 
         // d||e||/dt from the velocities: e_dot = p_d' lambda_dot - R nu_1, and
         // d||e||/dt = e . e_dot / ||e|| (no differencing lag, no noise amplification by 1/T_s).

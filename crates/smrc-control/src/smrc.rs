@@ -242,8 +242,7 @@ mod tests {
     #[test]
     fn sigma_is_the_smallest_enabled_constraint() {
         let mut p = params();
-        let inputs =
-            ConstraintInputs {
+        let inputs = ConstraintInputs {
             error_norm_m: 0.1,
             error_norm_rate_m_s: 0.1,
             peak_command: 0.95,

@@ -61,7 +61,10 @@ fn smrc_meets_the_targets_on_the_evaluation_family() {
     let too_slow: Vec<String> = cases
         .iter()
         .filter(|c| !KNOWN_SLOWER_THAN_T1B.contains(&(c.scenario, c.e_max_m)))
-        .filter(|c| !(t3_over(c, Strategy::FixedSafe) <= targets::T3_OVER_T1B))
+        .filter(|c| {
+            let ratio = t3_over(c, Strategy::FixedSafe);
+            ratio.is_nan() || ratio > targets::T3_OVER_T1B
+        })
         .map(line)
         .collect();
     assert!(too_slow.is_empty(), "T3 > {} T1b:\n{}", targets::T3_OVER_T1B, too_slow.join("\n"));

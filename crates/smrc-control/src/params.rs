@@ -65,13 +65,16 @@ pub mod tuned {
     /// k_sigma, s (sweep grid 0.1, 0.25, 0.5, 1).
     pub const SIGMA_LEAD_TIME_S: f64 = 0.5;
     /// k_e of the curvature preview: the fraction of e_max the PD's acceleration lag may
-    /// take (docs/smrc.md, "Tuning"), 1.
+    /// take, 1. Chosen on the training family (seed 20250101) with the equivalent-control
+    /// switching, grid {0.5, 0.6} (docs/smrc.md, "Tuning", second round).
     pub const PREVIEW_ERROR_FRACTION: f64 = 0.6;
     /// k_u of the curvature preview: the share of the layout's horizontal force it plans
     /// with (docs/smrc.md, "Tuning"), 1.
     pub const PREVIEW_THRUST_FRACTION: f64 = 0.5;
     /// u_margin of sigma_u (on by default: the paper's SMRC conditions the reference on
-    /// the error bound and on the actuators' saturation), 1.
+    /// the error bound and on the actuators' saturation), 1. Chosen on the training family
+    /// (seed 20250101), grid {1, 1.2, 1.4} (docs/smrc.md, "Tuning", second round): above 1,
+    /// demands the thrusters clip are tolerated up to 1.2 times full thrust.
     pub const THRUST_MARGIN: f64 = 1.2;
 }
 

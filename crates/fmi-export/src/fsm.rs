@@ -13,6 +13,10 @@
 //! (there is no instance yet, or no more): fmi2Instantiate, fmi2GetTypesPlatform and
 //! fmi2GetVersion take no instance and are not in the table.
 //!
+//! FMI 3.0 uses the same table ([`crate::fmi3_api`]): each `fmi3*` function in the row of the
+//! FMI 2.0 function that does the same; fmi3GetNumberOfContinuousStates and
+//! fmi3GetNumberOfEventIndicators, which FMI 2.0 lacks, have rows of their own.
+//!
 //! Two deliberate readings of the spec are written down here, where they take effect:
 //! - fmi2FreeInstance is accepted in the fatal state too. The spec's table leaves it out
 //!   (fmi2Fatal means "no further call"), but it returns nothing, so refusing it could only
@@ -159,11 +163,14 @@ pub enum Function {
     GetContinuousStates,
     GetDerivatives,
     GetNominalsOfContinuousStates,
+    /// FMI 3.0 only (spec 3.2.4): FMI 2.0 has the counts in modelDescription.xml alone.
+    GetNumberOfContinuousStates,
+    GetNumberOfEventIndicators,
 }
 
 impl Function {
     /// Every function, in the table's row order.
-    pub const ALL: [Function; 41] = [
+    pub const ALL: [Function; 43] = [
         Function::SetDebugLogging,
         Function::FreeInstance,
         Function::SetupExperiment,
@@ -205,6 +212,8 @@ impl Function {
         Function::GetContinuousStates,
         Function::GetDerivatives,
         Function::GetNominalsOfContinuousStates,
+        Function::GetNumberOfContinuousStates,
+        Function::GetNumberOfEventIndicators,
     ];
 
     /// The interface this function belongs to, if only one (spec 3.2 Model Exchange,
@@ -230,7 +239,9 @@ impl Function {
             | GetEventIndicators
             | GetContinuousStates
             | GetDerivatives
-            | GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            | GetNominalsOfContinuousStates
+            | GetNumberOfContinuousStates
+            | GetNumberOfEventIndicators => Some(Interface::ModelExchange),
             _ => None,
         }
     }
@@ -279,6 +290,8 @@ impl Function {
             Function::GetContinuousStates => "fmi2GetContinuousStates",
             Function::GetDerivatives => "fmi2GetDerivatives",
             Function::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
+            Function::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
+            Function::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
         }
     }
 }
@@ -335,6 +348,10 @@ const fn row(function: Function) -> Row {
         GetEventIndicators | GetContinuousStates
         | GetDerivatives                  => [N,   Y,   N,   N,   N,   N,   Y,   Y,   N,    Y,   Y],
         GetNominalsOfContinuousStates     => [Y,   N,   N,   N,   N,   N,   Y,   Y,   N,    Y,   Y],
+        // FMI 3.0 only (spec 3.2.4, its table of section 3.2): wherever the instance exists
+        // and is not fatal.
+        GetNumberOfContinuousStates
+        | GetNumberOfEventIndicators      => [Y,   Y,   N,   N,   N,   N,   Y,   Y,   N,    Y,   Y],
     };
     row
 }
@@ -510,6 +527,16 @@ mod tests {
             assert!(allowed(f, State::InitializationMode), "{f:?} in initialization");
         }
         assert!(allowed(GetNominalsOfContinuousStates, State::Instantiated));
+    }
+
+    #[test]
+    fn the_fmi3_counts_exist_wherever_the_instance_is_usable() {
+        for f in [Function::GetNumberOfContinuousStates, Function::GetNumberOfEventIndicators] {
+            assert_eq!(f.interface(), Some(Interface::ModelExchange));
+            for state in State::ALL.into_iter().filter(|s| s.belongs_to(Interface::ModelExchange)) {
+                assert_eq!(allowed(f, state), state != State::Fatal, "{f:?} in {state:?}");
+            }
+        }
     }
 
     #[test]

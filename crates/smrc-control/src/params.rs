@@ -40,6 +40,11 @@ pub const DEFAULT_E_MAX_M: f64 = 0.25;
 /// speed_nominal, m/s: about the vehicle's top surge speed (1.029 m/s, paper Table 1).
 pub const DEFAULT_SPEED_NOMINAL_M_S: f64 = 1.0;
 
+/// The largest u_margin accepted, 1: a demand of twice full thrust. Above 1 the conditioning
+/// tolerates a demand the thrusters clip (a short saturation the PD rides through, as the
+/// fixed speeds do) and acts only on a larger one; beyond 2 sigma_u would hardly ever act.
+pub const MAX_THRUST_MARGIN: f64 = 2.0;
+
 /// The tuned defaults (see `docs/smrc.md`, "Tuning": the sweep on the benchmark path).
 pub mod tuned {
     /// Horizontal PD: chosen by the sweep (grid Kp 60-480 N/m, Kd 60-120 N s/m). Stiffer
@@ -60,14 +65,17 @@ pub mod tuned {
     /// k_sigma, s (sweep grid 0.1, 0.25, 0.5, 1).
     pub const SIGMA_LEAD_TIME_S: f64 = 0.5;
     /// k_e of the curvature preview: the fraction of e_max the PD's acceleration lag may
-    /// take (docs/smrc.md, "Tuning"), 1.
-    pub const PREVIEW_ERROR_FRACTION: f64 = 0.5;
+    /// take, 1. Chosen on the training family (seed 20250101) with the equivalent-control
+    /// switching, grid {0.5, 0.6} (docs/smrc.md, "Tuning", second round).
+    pub const PREVIEW_ERROR_FRACTION: f64 = 0.6;
     /// k_u of the curvature preview: the share of the layout's horizontal force it plans
     /// with (docs/smrc.md, "Tuning"), 1.
     pub const PREVIEW_THRUST_FRACTION: f64 = 0.5;
     /// u_margin of sigma_u (on by default: the paper's SMRC conditions the reference on
-    /// the error bound and on the actuators' saturation), 1.
-    pub const THRUST_MARGIN: f64 = 1.0;
+    /// the error bound and on the actuators' saturation), 1. Chosen on the training family
+    /// (seed 20250101), grid {1, 1.2, 1.4} (docs/smrc.md, "Tuning", second round): above 1,
+    /// demands the thrusters clip are tolerated up to 1.2 times full thrust.
+    pub const THRUST_MARGIN: f64 = 1.2;
 }
 
 impl Default for ControllerParams {
@@ -146,8 +154,8 @@ impl ControllerParams {
             (
                 "thrust_margin",
                 s.thrust_margin,
-                s.thrust_margin > 0.0 && s.thrust_margin <= 1.0,
-                "in (0, 1]",
+                s.thrust_margin > 0.0 && s.thrust_margin <= MAX_THRUST_MARGIN,
+                "in (0, 2] (MAX_THRUST_MARGIN)",
             ),
             (
                 "kp_horizontal",

@@ -184,7 +184,8 @@ class Sequence3(base.Sequence):
         if self.verbose:
             print(f"        -> {label}")
             for m in messages:
-                print(f"      log[{m[2]}] {(m[3] or b'').decode()}: {(m[4] or b'')[:300].decode('utf-8', 'replace')}")
+                text = (m[4] or b"")[:300].decode("utf-8", "replace")
+                print(f"      log[{m[2]}] {(m[3] or b'').decode()}: {text}")
         if not 0 <= status <= 4:
             self.finding("status_out_of_range", name, desc, status)
         if inst is not None and inst.has_logger:

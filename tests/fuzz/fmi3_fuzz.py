@@ -83,6 +83,9 @@ class Instance3(base.Instance):
         self.kind = kind  # "cs" or "me"
         self.x = (c_double * 1)()  # ME: the states of the last natural read
         self.t = 0.0  # the time of the last natural step
+        # False after fmi3SetFMUState of a state whose mode the fuzzer does not know (a
+        # deserialized one): an FMU state restores the instance's mode too.
+        self.sure = True
 
 
 class Context3:
@@ -164,6 +167,7 @@ class Sequence3(base.Sequence):
     def __init__(self, ctx: Context3, index: int, verbose: bool = False):
         super().__init__(ctx, index, verbose)
         self.refused: list[Instance3] = []  # instances that refused a call since their last OK
+        self.state_phase: dict[int, str] = {}  # the phase of the instance when a state was got
 
     # -- the call and its oracles --
 
@@ -206,9 +210,9 @@ class Sequence3(base.Sequence):
     def track(self, inst, name, status, messages, natural):
         if status == OK:
             if name in PHASE_AFTER_OK:
-                inst.phase = PHASE_AFTER_OK[name]
+                inst.phase, inst.sure = PHASE_AFTER_OK[name], True
             elif name == "fmi3ExitInitializationMode":
-                inst.phase = "step" if inst.kind == "cs" else "event"
+                inst.phase, inst.sure = ("step" if inst.kind == "cs" else "event"), True
             if natural and inst in self.refused:
                 self.refused.remove(inst)
         elif status == F3.FATAL:
@@ -218,7 +222,7 @@ class Sequence3(base.Sequence):
         elif status == ERROR and messages:
             m = base.STATE_IN_MESSAGE.search(messages[0][4] or b"")
             if m and m.group(1).decode() in PHASE_OF_STATE:
-                inst.phase = PHASE_OF_STATE[m.group(1).decode()]
+                inst.phase, inst.sure = PHASE_OF_STATE[m.group(1).decode()], True
             if inst not in self.refused and inst.phase not in ("error", "fatal"):
                 self.refused.append(inst)
 
@@ -280,6 +284,9 @@ class Sequence3(base.Sequence):
             self.instances.remove(inst)
             if inst in self.refused:
                 self.refused.remove(inst)
+            for owner, p in self.states:
+                if owner is inst:
+                    self.state_phase.pop(p, None)
             self.states = [(owner, p) for owner, p in self.states if owner is not inst]
 
     def act_simple(self, name):
@@ -453,7 +460,7 @@ class Sequence3(base.Sequence):
             x[i] += h * dx[i]
         inst.t += h
         # In continuous-time mode (and only there) the rest of the step must succeed.
-        expect = OK if inst.phase == "cont" else None
+        expect = OK if inst.phase == "cont" and inst.sure else None
         self.call("fmi3SetTime", inst, (c, inst.t), "", expect=expect)
         self.call("fmi3SetContinuousStates", inst, (c, x, n), "", expect=expect)
         flags = self.buffer(c_bool, 2)
@@ -523,6 +530,10 @@ class Sequence3(base.Sequence):
                               "NULL" if null else "new", expect=ERROR if (c is None or null) else None)
         if status == OK and slot.value and len([s for s in self.states if s[0] is inst]) < 4:
             self.states.append((inst, slot.value))
+            if inst.sure:
+                self.state_phase[slot.value] = inst.phase
+            else:
+                self.state_phase.pop(slot.value, None)
         elif status == OK and slot.value:
             self.call("fmi3FreeFMUState", inst, (c, addressof(slot)), "too many", expect=OK)
 
@@ -531,8 +542,10 @@ class Sequence3(base.Sequence):
         state, desc, bad = self.state_arg(inst)
         status, _ = self.call("fmi3SetFMUState", inst, (c, state), desc,
                               expect=ERROR if (c is None or bad) else None)
-        if status == OK and inst is not None and inst.phase in ("error", "terminated", "stepFailed"):
-            inst.phase = "step" if inst.kind == "cs" else "event"
+        if status == OK and inst is not None:
+            # The instance is back in the mode it was in when the state was got.
+            known = self.state_phase.get(state)
+            inst.phase, inst.sure = (known, True) if known else (inst.phase, False)
 
     def act_free_fmu_state(self):
         inst, c = self.component()
@@ -542,6 +555,7 @@ class Sequence3(base.Sequence):
                               expect=ERROR if (c is None or (bad and state)) else None)
         if status == OK and state is not None and not bad:
             self.states.remove((inst, state))
+            self.state_phase.pop(state, None)
 
     def act_serialize(self):
         inst, c = self.component()
@@ -568,6 +582,7 @@ class Sequence3(base.Sequence):
                               desc, expect=ERROR if (c is None or bad or not data) else None)
         if status == OK and slot.value:
             self.states.append((inst, slot.value))
+            self.state_phase.pop(slot.value, None)  # a new state (the address may be reused)
             if len([s for s in self.states if s[0] is inst]) > 4:
                 self.act_free_fmu_state()
 

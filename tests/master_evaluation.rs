@@ -19,10 +19,10 @@ const EVALUATION_SEED: u64 = 20_261_222;
 /// Worker threads: the CI machine's two cores.
 const JOBS: usize = 2;
 /// The cases (scenario, e_max in m) where T3 <= 1.05 T1b is NOT met yet, stated in
-/// docs/smrc.md ("Evaluation: the generated family"): the dive at the two loosest bounds
-/// (the fixed speed rides its heave saturation at about 0.96-0.99 m/s, SMRC conditions on
-/// it) and one circle at 0.15 m (T3/T1b 1.055). Every other case is held to the target.
-const KNOWN_SLOWER_THAN_T1B: [(u64, f64); 3] = [(29, 0.15), (44, 0.3), (44, 0.4)];
+/// docs/smrc.md ("Evaluation: the generated family"): the dive at the three loosest bounds
+/// (the fixed speed rides its heave saturation at 0.90-0.99 m/s, SMRC keeps the demands
+/// within full thrust). Every other case is held to the target.
+const KNOWN_SLOWER_THAN_T1B: [(u64, f64); 3] = [(44, 0.25), (44, 0.3), (44, 0.4)];
 
 fn line(c: &CaseResult) -> String {
     format!(

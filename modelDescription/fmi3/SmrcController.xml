@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SmrcController" instantiationToken="{e3c368cd-bd8d-5747-983a-f2bb6169a122}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SmrcController" instantiationToken="{a442a00e-d096-5e86-b89a-74e12fc469b6}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="SmrcController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -97,7 +97,7 @@
     <Float64 name="kd_vertical" valueReference="211" description="PD velocity gain, heave" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" start="120.0"/>
     <Float64 name="kp_yaw" valueReference="212" description="PD heading gain" causality="parameter" variability="fixed" initial="exact" unit="N.m/rad" start="4.0"/>
     <Float64 name="kd_yaw" valueReference="213" description="PD heading-rate gain" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="2.0"/>
-    <Float64 name="thrust_margin" valueReference="215" description="u_margin: sigma_u = u_margin - max_i |u_i| (used when thrust_margin_enabled)" causality="parameter" variability="fixed" initial="exact" unit="1" start="1.2"/>
+    <Float64 name="thrust_margin" valueReference="215" description="u_margin: sigma_u = u_margin - max_i |u_i| (used when thrust_margin_enabled)" causality="parameter" variability="fixed" initial="exact" unit="1" start="1.0"/>
     <Float64 name="preview_error_fraction" valueReference="217" description="k_e: the curvature preview's share of e_max for the PD's acceleration lag (0: off)" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.6"/>
     <Float64 name="dead_zone_compensation" valueReference="216" description="Width of the plant dead zone the allocation compensates (0: off)" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.05"/>
     <Float64 name="time" valueReference="218" description="Simulation time" causality="independent" variability="continuous" unit="s"/>

@@ -306,14 +306,16 @@ def test_libcosim_is_not_gauss_seidel(libcosim_osp_csv, gauss_seidel_csv):
     assert max_difference(libcosim_osp_csv, gauss_seidel_csv) > 1e-3
 
 
-FIRST_SECONDS = 10.0
+# The first leg of the benchmark (6 m north): before the first corner, where the two runs'
+# SMRC decisions part (a sample's constraint, switched in one run and not in the other) and
+# the gap stops scaling with h (at 10 s: 0.050 m at h = 0.01 s, 0.036 m at 0.0025 s).
+FIRST_SECONDS = 5.0
 
 
 def test_the_jacobi_gauss_seidel_gap_is_the_one_step_delay(cosim, fmus, tmp_path):
     """The gap between the two schedules comes from the command's delay by one step h: it
     shrinks with h (the controller's 0.1 s sampling is unchanged), at least halving when h is
-    quartered, over the first 10 s (before the switching of SMRC makes the runs diverge
-    chaotically)."""
+    quartered (a delay of h is a first-order effect: about a quarter), over the first leg."""
     gaps = {}
     for step in (0.01, 0.0025):
         gs = run_cosim(cosim, fmus, tmp_path / f"gs_{step}.csv", stop=FIRST_SECONDS, step=step)

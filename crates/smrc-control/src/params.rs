@@ -72,10 +72,12 @@ pub mod tuned {
     /// with (docs/smrc.md, "Tuning"), 1.
     pub const PREVIEW_THRUST_FRACTION: f64 = 0.5;
     /// u_margin of sigma_u (on by default: the paper's SMRC conditions the reference on
-    /// the error bound and on the actuators' saturation), 1. Chosen on the training family
-    /// (seed 20250101), grid {1, 1.2, 1.4} (docs/smrc.md, "Tuning", second round): above 1,
-    /// demands the thrusters clip are tolerated up to 1.2 times full thrust.
-    pub const THRUST_MARGIN: f64 = 1.2;
+    /// the error bound and on the actuators' saturation), 1. Full thrust: the admissible
+    /// values are those that keep the demands within the thrusters' limit, as the paper's
+    /// constraint does; among them (grid {1} x k_e {0.5, 0.6} of the training family, seed
+    /// 20250101) the criterion chose 1 (docs/smrc.md, "Tuning", second round). Values
+    /// above 1 (up to [`super::MAX_THRUST_MARGIN`]) tolerate clipped demands.
+    pub const THRUST_MARGIN: f64 = 1.0;
 }
 
 impl Default for ControllerParams {

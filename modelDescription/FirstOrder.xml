@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FirstOrder" guid="{04ffe48f-c559-5d3f-a049-1315ad8ce0ac}" description="First-order lag y' = (k (u + u_sat) - y) / tau, exact per step; the test model of the FMI export layer" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FirstOrder" guid="{3d01cb52-1d95-53c0-bab7-cbc3dcfee67f}" description="First-order lag y' = (k (u + u_sat) - y) / tau, exact per step; the test model of the FMI export layer" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="FirstOrder" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="FirstOrder" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -7,6 +8,9 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -45,7 +49,7 @@
     <ScalarVariable name="steps" valueReference="6" description="Communication steps completed" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="trigger_panic" valueReference="7" description="Test hook: the model panics at fmi2DoStep while this is true" causality="input" variability="discrete">
+    <ScalarVariable name="trigger_panic" valueReference="7" description="Test hook: the model panics at fmi2DoStep and fmi2SetContinuousStates while this is true" causality="input" variability="discrete">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="label" valueReference="8" description="A free text (not used by the equations)" causality="parameter" variability="fixed" initial="exact">
@@ -57,17 +61,28 @@
     <ScalarVariable name="log_every" valueReference="10" description="logStep writes one line every log_every steps" causality="parameter" variability="tunable" initial="exact">
       <Integer min="1" max="1000000" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="x" valueReference="11" description="State of the lag (equal to y)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1" nominal="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="12" description="Time derivative of x" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="12"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
+      <Unknown index="5" dependencies="12"/>
+      <Unknown index="7" dependencies="12"/>
+      <Unknown index="10" dependencies="12"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="13" dependencies="1 6 12"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="5"/>
       <Unknown index="7"/>
       <Unknown index="10"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FirstOrder" instantiationToken="{04ffe48f-c559-5d3f-a049-1315ad8ce0ac}" description="First-order lag y' = (k (u + u_sat) - y) / tau, exact per step; the test model of the FMI export layer" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FirstOrder" instantiationToken="{3d01cb52-1d95-53c0-bab7-cbc3dcfee67f}" description="First-order lag y' = (k (u + u_sat) - y) / tau, exact per step; the test model of the FMI export layer" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="FirstOrder" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="FirstOrder" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -7,6 +8,9 @@
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -29,20 +33,25 @@
     <Float64 name="y" valueReference="4" description="Output of the lag (its state)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="u_sat" valueReference="5" description="Second input, saturating: values outside [-1, 1] are clamped with a warning" causality="input" variability="continuous" min="-1.0" max="1.0" start="0.0"/>
     <Int32 name="steps" valueReference="6" description="Communication steps completed" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="trigger_panic" valueReference="7" description="Test hook: the model panics at fmi2DoStep while this is true" causality="input" variability="discrete" start="false"/>
+    <Boolean name="trigger_panic" valueReference="7" description="Test hook: the model panics at fmi2DoStep and fmi2SetContinuousStates while this is true" causality="input" variability="discrete" start="false"/>
     <String name="label" valueReference="8" description="A free text (not used by the equations)" causality="parameter" variability="fixed" initial="exact">
       <Start value="FirstOrder"/>
     </String>
     <Float64 name="y_out" valueReference="9" description="gain_out * y" causality="output" variability="continuous" initial="calculated"/>
     <Int32 name="log_every" valueReference="10" description="logStep writes one line every log_every steps" causality="parameter" variability="tunable" initial="exact" min="1" max="1000000" start="1"/>
-    <Float64 name="time" valueReference="11" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="x" valueReference="11" description="State of the lag (equal to y)" causality="local" variability="continuous" initial="calculated" unit="1" nominal="1.0"/>
+    <Float64 name="der(x)" valueReference="12" description="Time derivative of x" causality="local" variability="continuous" initial="calculated" unit="1/s" derivative="11"/>
+    <Float64 name="time" valueReference="13" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="4" dependencies=""/>
-    <Output valueReference="6" dependencies=""/>
-    <Output valueReference="9" dependencies=""/>
+    <Output valueReference="4" dependencies="11"/>
+    <Output valueReference="6" dependencies="11"/>
+    <Output valueReference="9" dependencies="11"/>
+    <ContinuousStateDerivative valueReference="12" dependencies="0 5 11"/>
     <InitialUnknown valueReference="4"/>
     <InitialUnknown valueReference="6"/>
     <InitialUnknown valueReference="9"/>
+    <InitialUnknown valueReference="11"/>
+    <InitialUnknown valueReference="12"/>
   </ModelStructure>
 </fmiModelDescription>

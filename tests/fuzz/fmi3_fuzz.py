@@ -462,7 +462,13 @@ class Sequence3(base.Sequence):
         # In continuous-time mode (and only there) the rest of the step must succeed.
         expect = OK if inst.phase == "cont" and inst.sure else None
         self.call("fmi3SetTime", inst, (c, inst.t), "", expect=expect)
-        self.call("fmi3SetContinuousStates", inst, (c, x, n), "", expect=expect)
+        # FirstOrder's test hook trigger_panic (a Boolean this fuzzer sets at random) makes
+        # fmi3SetContinuousStates panic: fmi3Fatal, logged, is then the right answer.
+        hooked = any(v.name == "trigger_panic" for v in self.info.variables)
+        status, _ = self.call("fmi3SetContinuousStates", inst, (c, x, n), "",
+                              expect=None if hooked else expect)
+        if status == F3.FATAL and hooked:
+            return
         flags = self.buffer(c_bool, 2)
         self.call("fmi3CompletedIntegratorStep", inst,
                   (c, True, addressof(flags), addressof(flags) + 1), "", expect=expect)

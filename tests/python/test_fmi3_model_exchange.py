@@ -27,7 +27,7 @@ from fmpy.fmi2 import FMU2Model
 from fmpy.validation import validate_fmu
 
 from conftest import fmu_path
-from test_fmi3 import ERROR, LOG_MESSAGE, OK, Raw, fmi3_path
+from test_fmi3 import ERROR, FATAL, LOG_MESSAGE, OK, Raw, fmi3_path
 from test_model_exchange import (
     CURRENT_NED,
     MANOEUVRE_SECONDS,
@@ -69,11 +69,12 @@ def test_the_fmi3_description_declares_model_exchange(description):
     for d in derivatives:
         assert int(d.get("valueReference")) in initial
         assert int(d.get("derivative")) in initial
-    # FirstOrder and the controller stay Co-Simulation only.
-    for other in ("FirstOrder", "SmrcController"):
+    # FirstOrder, the layer's test model, is Model Exchange too; the controller stays
+    # Co-Simulation only.
+    for other, model_exchange in (("FirstOrder", True), ("SmrcController", False)):
         with zipfile.ZipFile(fmi3_path(other)) as archive:
             root = ET.fromstring(archive.read("modelDescription.xml"))
-        assert root.find("ModelExchange") is None
+        assert (root.find("ModelExchange") is not None) == model_exchange
 
 
 def co_simulation_fmi3():
@@ -253,10 +254,33 @@ def test_model_exchange_is_refused_where_it_does_not_belong(tmp_path):
     raw.dll.fmi3FreeInstance(i)
     assert raw.instantiate_me(token="{not-this-one}") is None
     assert raw.errors("fmi3InstantiateModelExchange", "not this FMU")
-    # FirstOrder declares no states: no Model Exchange instance.
-    first = RawMe("FirstOrder", tmp_path)
-    assert first.instantiate_me() is None
-    assert first.errors("fmi3InstantiateModelExchange", "Co-Simulation FMU only")
+    # The controller declares no states: no Model Exchange instance.
+    controller = RawMe("SmrcController", tmp_path)
+    assert controller.instantiate_me() is None
+    assert controller.errors("fmi3InstantiateModelExchange", "Co-Simulation FMU only")
+
+
+def test_a_panic_in_a_model_exchange_call_is_fatal_and_the_instance_still_freeable(tmp_path):
+    # FirstOrder's hook: it panics at fmi3SetContinuousStates while trigger_panic is true.
+    raw = RawMe("FirstOrder", tmp_path)
+    victim, bystander = raw.instantiate_me(), raw.instantiate_me()
+    assert victim and bystander
+    for i in (victim, bystander):
+        raw.initialize(i)
+    assert raw.set(victim, ["trigger_panic"], [True], kind="Boolean", ctype=c_bool) == OK
+    for i in (victim, bystander):
+        assert raw.dll.fmi3EnterContinuousTimeMode(i) == OK
+    x = (c_double * 1)(0.25)
+    assert raw.dll.fmi3SetContinuousStates(victim, x, 1) == FATAL
+    assert any(s == FATAL and "panicked" in m and "trigger_panic" in m for s, m in raw.messages)
+    assert raw.vector("fmi3GetContinuousStateDerivatives", victim, 1)[0] == ERROR
+    # The other instance integrates on: der(x) = (k (u + u_sat) - x) / tau = -x at the start
+    # values (k = tau = 1, u = u_sat = 0).
+    assert raw.dll.fmi3SetContinuousStates(bystander, x, 1) == OK
+    assert raw.vector("fmi3GetContinuousStateDerivatives", bystander, 1) == (OK, [-0.25])
+    raw.dll.fmi3FreeInstance(victim)
+    assert raw.vector("fmi3GetContinuousStates", bystander, 1) == (OK, [0.25])
+    raw.dll.fmi3FreeInstance(bystander)
 
 
 # A generic point: a turned, moving vehicle with thrusts off their targets and every

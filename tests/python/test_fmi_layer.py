@@ -325,7 +325,7 @@ def test_wrong_guid_is_refused_with_a_message(fmu, instances):
 
 # The FMUs with continuous states, which are Model Exchange too (docs/model-exchange.md;
 # tests/python/test_model_exchange.py); the others refuse fmi2ModelExchange.
-MODEL_EXCHANGE_FMUS = {"CiscreaAuv"}
+MODEL_EXCHANGE_FMUS = {"CiscreaAuv", "FirstOrder"}
 
 
 def test_model_exchange_only_where_declared(fmu, instances):

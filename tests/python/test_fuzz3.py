@@ -1,6 +1,6 @@
 """A short run of the FMI 3.0 call-sequence fuzzer (tests/fuzz/fmi3_fuzz.py) on every FMU of
 dist/fmi3/: 300 seeded sequences each (Co-Simulation instances, and Model Exchange ones for
-CiscreaAuv, which declares it), no crash, no hang, every fmi3Error/fmi3Fatal logged, no
+CiscreaAuv and FirstOrder, which declare it), no crash, no hang, every fmi3Error/fmi3Fatal logged, no
 oracle violation (the refusals docs/fmi-layer.md promises, an instance that refused a call
 still resets, initializes and reads); the natural path went deep; the same seed gives the
 same summary. The longer run is
@@ -19,7 +19,7 @@ from conftest import REPO_ROOT, fmu_path
 
 FUZZ = REPO_ROOT / "tests" / "fuzz" / "fmi3_fuzz.py"
 FMUS = ["FirstOrder", "CiscreaAuv", "SmrcController"]
-MODEL_EXCHANGE = {"CiscreaAuv"}  # the FMUs whose modelDescription.xml has <ModelExchange>
+MODEL_EXCHANGE = {"CiscreaAuv", "FirstOrder"}  # the FMUs whose modelDescription.xml has <ModelExchange>
 # Those with a settable Float64 array (CiscreaAuv's thruster_cmd, an input of 6 elements);
 # SmrcController's array (its thruster commands) is an output, FirstOrder has none.
 SETTABLE_ARRAY = {"CiscreaAuv"}

@@ -124,7 +124,8 @@ INTERFACES = [
     ("CiscreaAuv", ["me2"]),
     ("fmi3/CiscreaAuv", ["cs3", "me3"]),
     ("fmi3/SmrcController", ["cs3"]),
-    ("fmi3/FirstOrder", ["cs3"]),
+    ("FirstOrder", ["me2"]),
+    ("fmi3/FirstOrder", ["cs3", "me3"]),
 ]
 # Cycles under valgrind per interface: fewer than the Co-Simulation check's 100, as each FMU
 # runs up to two interfaces twice (library kept, dlclosed); a leak per cycle shows in any.

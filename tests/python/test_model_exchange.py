@@ -16,7 +16,14 @@ from ctypes import POINTER, byref, c_double, c_int, c_size_t, c_void_p
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
-from fmpy.fmi2 import fmi2CoSimulation, fmi2Error, fmi2EventInfo, fmi2ModelExchange, fmi2OK
+from fmpy.fmi2 import (
+    fmi2CoSimulation,
+    fmi2Error,
+    fmi2EventInfo,
+    fmi2Fatal,
+    fmi2ModelExchange,
+    fmi2OK,
+)
 
 from conftest import fmu_path
 from test_fmi_layer import Instance
@@ -370,3 +377,52 @@ def test_fmu_states_round_trip_in_model_exchange(me_instances):
     assert refused(inst, inst.set_state(foreign), "stepComplete", "fmi2ModelExchange")
     assert inst.vector("fmi2GetContinuousStates")[1] == moved
     assert inst.free_state(foreign) == fmi2OK and co_simulation.free_state(cs_state) == fmi2OK
+
+
+# --- FirstOrder, the layer's test model, as Model Exchange: its lag and its panic hook
+
+FIRST_ORDER = "FirstOrder"
+
+
+def test_first_order_model_exchange_follows_the_exact_lag():
+    # u = 1 from rest with k = 2, tau = 0.5 s: y(t) = k u (1 - exp(-t / tau)), the lag's own
+    # solution, against fmpy's CVode on the FMU's derivative.
+    k, tau, u = 2.0, 0.5, 1.0
+    result = simulate_fmu(fmu_path(FIRST_ORDER), fmi_type="ModelExchange", solver="CVode",
+                          relative_tolerance=1e-9, stop_time=3.0, output_interval=0.05,
+                          start_values={"k": k, "tau": tau, "u": u}, output=["y", "x", "der(x)"])
+    t = result["time"]
+    exact = k * u * (1.0 - np.exp(-t / tau))
+    assert np.max(np.abs(result["y"] - exact)) < 1e-6
+    assert np.array_equal(result["x"], result["y"])  # the state is the output
+    np.testing.assert_allclose(result["der(x)"], (k * u - result["y"]) / tau, atol=1e-12)
+
+
+def test_a_panic_in_a_model_exchange_call_is_fatal_for_that_instance_only(unpacked_fmu):
+    fo = unpacked_fmu(FIRST_ORDER)
+    victim, bystander = ModelExchange(fo), ModelExchange(fo, name="bystander")
+    try:
+        for inst in (victim, bystander):
+            assert inst.c, inst.log.records
+            inst.initialize()
+        # In event mode (a Boolean input is discrete): arm the hook, then integrate.
+        trigger = fo.variables["trigger_panic"].vr
+        assert victim.set_boolean([trigger], [1]) == fmi2OK
+        for inst in (victim, bystander):
+            assert inst.new_discrete_states()[0] == fmi2OK
+            assert inst.me_call("fmi2EnterContinuousTimeMode") == fmi2OK
+        assert victim.set_states([0.25]) == fmi2Fatal
+        assert victim.log.has(fmi2Fatal, "fmi2SetContinuousStates", "panicked", "trigger_panic")
+        # The fatal instance refuses everything but fmi2FreeInstance.
+        victim.log.clear()
+        assert victim.vector("fmi2GetDerivatives", 1)[0] == fmi2Error
+        assert victim.log.has(fmi2Error, "fatal")
+        assert victim.call("fmi2Reset") == fmi2Error
+        # The other instance integrates on: der(x) = (k (u + u_sat) - x) / tau = -x at the
+        # start values (k = tau = 1, u = u_sat = 0).
+        assert bystander.set_states([0.25]) == fmi2OK
+        assert bystander.vector("fmi2GetDerivatives", 1) == (fmi2OK, [-0.25])
+        victim.free()
+        assert bystander.vector("fmi2GetContinuousStates", 1) == (fmi2OK, [0.25])
+    finally:
+        bystander.free()

@@ -23,6 +23,11 @@
 //! }
 //! ```
 //!
+//! A model attribute `continuous_states = <expr>` makes the model Model Exchange too: the
+//! expression lists its states (`Declarations::continuous_states`), declared after the fields,
+//! and the model implements `FmuModel::continuous_states`, `set_continuous_states` and
+//! `derivatives`.
+//!
 //! Field types: `f64` (Real), `i32` (Integer), `bool` (Boolean), `String`, and arrays
 //! `[T; N]` of them, declared as the variables `name[1]` .. `name[N]`. Value references
 //! follow the declaration order from 0 (`vr = N` restarts the count at a field). Outputs are
@@ -60,6 +65,7 @@ struct ModelAttributes {
     log_categories: Vec<(LitStr, LitStr)>,
     documentation: Option<LitStr>,
     needs_resources: bool,
+    continuous_states: Option<Expr>,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -114,6 +120,7 @@ fn model_attributes(input: &DeriveInput) -> syn::Result<ModelAttributes> {
                 "step_size" => model.step_size = Some(meta.value()?.parse()?),
                 "tolerance" => model.tolerance = Some(meta.value()?.parse()?),
                 "needs_resources" => model.needs_resources = true,
+                "continuous_states" => model.continuous_states = Some(meta.value()?.parse()?),
                 "log_category" => {
                     let (mut name, mut description) = (None, None);
                     meta.parse_nested_meta(|inner| {
@@ -139,7 +146,7 @@ fn model_attributes(input: &DeriveInput) -> syn::Result<ModelAttributes> {
                     return Err(meta.error(
                         "unknown model attribute; expected model_identifier, model_name, \
                          description, documentation, start_time, stop_time, step_size, \
-                         tolerance, log_category(..) or needs_resources",
+                         tolerance, log_category(..), needs_resources or continuous_states",
                     ));
                 }
             }
@@ -411,6 +418,11 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     }
     if model.needs_resources {
         info.extend(quote!(info.needs_resources = true;));
+    }
+
+    // After the fields: the states and their derivatives take the next value references.
+    if let Some(states) = &model.continuous_states {
+        declarations.extend(quote!(d.continuous_states(#states);));
     }
 
     let (impl_generics, type_generics, where_clause) = input.generics.split_for_impl();

@@ -33,8 +33,8 @@ const EXIT_INTERRUPTED: u8 = 130;
 /// The exit code of a usage error or a failed run (clap's for usage errors too).
 const EXIT_FAILED: u8 = 2;
 
-/// An FMI 2.0 Co-Simulation master: closed loops of FMUs, the conformance check of a
-/// controller against the CiscreaAuv contract, and what an FMU declares.
+/// An FMI Co-Simulation master (FMI 2.0 and 3.0 FMUs): closed loops of FMUs, the conformance
+/// check of a controller against the CiscreaAuv contract, and what an FMU declares.
 #[derive(Parser)]
 #[command(name = "cosim", version)]
 struct Cli {

@@ -80,7 +80,13 @@ impl Allocator {
     }
 
     pub fn allocate(&self, wrench: &Wrench) -> Allocation {
-        let demand = nalgebra::SVector::<f64, THRUSTER_COUNT>::from(self.demand(wrench));
+        self.commands_for(&self.demand(wrench))
+    }
+
+    /// The commands sent for the demands `demand` (of [`Allocator::demand`]): saturated to
+    /// [-1, 1], then the dead-zone compensation.
+    pub fn commands_for(&self, demand: &[f64; THRUSTER_COUNT]) -> Allocation {
+        let demand = nalgebra::SVector::<f64, THRUSTER_COUNT>::from(*demand);
         let peak_demand = demand.amax();
         let d = self.dead_zone_compensation;
         let commands = std::array::from_fn(|i| {

@@ -144,7 +144,8 @@ impl Controller {
             heading_rate_rad_s: sample.heading_rate_rad_per_m * lambda_dot,
         };
         let gains = &self.params.gains;
-        let allocation = self.allocator.allocate(&pd_wrench(gains, &reference, measured));
+        let demand = self.allocator.demand(&pd_wrench(gains, &reference, measured));
+        let allocation = self.allocator.commands_for(&demand);
         // The demands are affine in lambda_dot (velocity and yaw-rate feed-forward): their
         // rate b_i is the difference at lambda_dot + 1 m/s.
         let faster = Reference {
@@ -152,7 +153,6 @@ impl Controller {
             heading_rate_rad_s: sample.heading_rate_rad_per_m * (lambda_dot + 1.0),
             ..reference
         };
-        let demand = self.allocator.demand(&pd_wrench(gains, &reference, measured));
         let demand_faster = self.allocator.demand(&pd_wrench(gains, &faster, measured));
         let per_speed: [f64; THRUSTER_COUNT] =
             std::array::from_fn(|i| demand_faster[i] - demand[i]);

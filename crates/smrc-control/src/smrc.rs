@@ -124,7 +124,7 @@ impl SmrcParams {
     /// sample needs). sigma_e depends on lambda_dot through the lead term,
     /// d sigma_e / d lambda_dot = -k_sigma c, so sigma_e = 0 at lambda_dot_k + sigma_e /
     /// (k_sigma c); the demands through the PD's velocity feed-forward, u_i + b_i dlambda_dot
-    /// (`thrust_speed_m_s`). lambda_dot* is the smaller. Where a constraint's direct part
+    /// ([`thrust_speed_change_m_s`]). lambda_dot* is the smaller. Where a constraint's direct part
     /// can not be used (c <= 0 or k_sigma = 0: the vehicle ahead of, or beside, its
     /// reference; no speed change brings every demand within u_margin), that constraint
     /// switches plainly: -W while it is violated. Always 0 with SMRC off.

@@ -17,6 +17,17 @@ use crate::fsm::{Function, State};
 use crate::instance::Instance;
 use crate::logging::LOG_CALLS;
 
+/// What every event iteration of this layer's models reports: every flag false, no next
+/// event time.
+pub(crate) const NOTHING_TO_UPDATE: fmi2EventInfo = fmi2EventInfo {
+    newDiscreteStatesNeeded: fmi2False as fmi2Boolean,
+    terminateSimulation: fmi2False as fmi2Boolean,
+    nominalsOfContinuousStatesChanged: fmi2False as fmi2Boolean,
+    valuesOfContinuousStatesChanged: fmi2False as fmi2Boolean,
+    nextEventTimeDefined: fmi2False as fmi2Boolean,
+    nextEventTime: 0.0,
+};
+
 impl<M: FmuModel> Instance<M> {
     /// A vector argument of `function` whose length `n` is not the number of states
     /// (`expected`): fmi2Error naming both, the state unchanged.
@@ -49,17 +60,10 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// fmi2NewDiscreteStates (spec 3.2.2): no discrete states, no time events, nothing that
-    /// changes the continuous states at an event: every flag false.
+    /// changes the continuous states at an event: [`NOTHING_TO_UPDATE`].
     pub fn new_discrete_states(&mut self, info: &mut fmi2EventInfo) -> fmi2Status {
         self.log.info_with(LOG_CALLS, || "fmi2NewDiscreteStates()".to_string());
-        *info = fmi2EventInfo {
-            newDiscreteStatesNeeded: fmi2False as fmi2Boolean,
-            terminateSimulation: fmi2False as fmi2Boolean,
-            nominalsOfContinuousStatesChanged: fmi2False as fmi2Boolean,
-            valuesOfContinuousStatesChanged: fmi2False as fmi2Boolean,
-            nextEventTimeDefined: fmi2False as fmi2Boolean,
-            nextEventTime: 0.0,
-        };
+        *info = NOTHING_TO_UPDATE;
         fmi2OK
     }
 

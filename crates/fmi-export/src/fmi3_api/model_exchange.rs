@@ -16,7 +16,7 @@
 //! an fmi3Instantiate* function and not yet freed; arrays have as many elements as their
 //! length says; calls on one instance are not concurrent.
 
-use fmi2::{fmi2Boolean, fmi2EventInfo, fmi2False, fmi2OK, fmi2Status};
+use fmi2::{fmi2Boolean, fmi2False, fmi2OK, fmi2Status};
 use fmi3::{fmi3Boolean, fmi3Float64, fmi3Instance, fmi3Status};
 use fmu_model::FmuModel;
 
@@ -24,6 +24,7 @@ use super::shims::{call3, unsupported};
 use crate::ffi;
 use crate::fsm::{Function, Interface};
 use crate::instance::Instance;
+use crate::model_exchange::NOTHING_TO_UPDATE;
 
 /// Why a Co-Simulation instance refuses event mode.
 const NO_EVENT_MODE: &str = "this FMU has no event mode in Co-Simulation (hasEventMode=\"false\")";
@@ -92,14 +93,7 @@ pub unsafe fn update_discrete_states<M: FmuModel>(
                      nextEventTimeDefined and nextEventTime must be valid pointers"
                 ));
             };
-            let mut info = fmi2EventInfo {
-                newDiscreteStatesNeeded: fmi2False as fmi2Boolean,
-                terminateSimulation: fmi2False as fmi2Boolean,
-                nominalsOfContinuousStatesChanged: fmi2False as fmi2Boolean,
-                valuesOfContinuousStatesChanged: fmi2False as fmi2Boolean,
-                nextEventTimeDefined: fmi2False as fmi2Boolean,
-                nextEventTime: 0.0,
-            };
+            let mut info = NOTHING_TO_UPDATE;
             let s = inst.new_discrete_states(&mut info);
             if s == fmi2OK {
                 *need = info.newDiscreteStatesNeeded != 0;

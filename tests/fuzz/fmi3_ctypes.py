@@ -13,8 +13,9 @@ import dataclasses
 import math
 import pathlib
 import xml.etree.ElementTree as ET
-import zipfile
 from ctypes import CFUNCTYPE, c_bool, c_char_p, c_double, c_int, c_size_t, c_void_p
+
+import fmi_ctypes  # beside this file: the fuzzers put their folder on sys.path
 
 # fmi3Status (spec 2.2.3)
 OK, WARNING, DISCARD, ERROR, FATAL = range(5)
@@ -112,14 +113,8 @@ class FmuInfo:
         return [v for v in self.variables if v.type == type_]
 
 
-def _number(text):
-    return None if text is None else float(text)
-
-
 def unpack(fmu_path: pathlib.Path, into: pathlib.Path) -> FmuInfo:
-    with zipfile.ZipFile(fmu_path) as archive:
-        archive.extractall(into)
-    return unpack_existing(into, fmu_path)
+    return fmi_ctypes.unpack(fmu_path, into, unpack_existing)
 
 
 def unpack_existing(into: pathlib.Path, fmu_path: pathlib.Path) -> FmuInfo:
@@ -131,7 +126,8 @@ def unpack_existing(into: pathlib.Path, fmu_path: pathlib.Path) -> FmuInfo:
         variables.append(Variable(
             name=v.get("name"), vr=int(v.get("valueReference")), type=v.tag,
             causality=v.get("causality", "local"), variability=v.get("variability", "continuous"),
-            min=_number(v.get("min")), max=_number(v.get("max")), size=math.prod(dims)))
+            min=fmi_ctypes.number(v.get("min")), max=fmi_ctypes.number(v.get("max")),
+            size=math.prod(dims)))
     experiment = root.find("DefaultExperiment")
     attrib = experiment.attrib if experiment is not None else {}
     structure = root.find("ModelStructure")
@@ -150,16 +146,8 @@ def unpack_existing(into: pathlib.Path, fmu_path: pathlib.Path) -> FmuInfo:
     )
 
 
-class Library:
+class Library(fmi_ctypes.Library):
     """The fmi3 functions of SIGNATURES of one shared library."""
 
     def __init__(self, path: pathlib.Path):
-        self.dll = ctypes.CDLL(str(path))
-        self.functions = {}
-        for name, (restype, argtypes) in SIGNATURES.items():
-            function = getattr(self.dll, name)
-            function.restype, function.argtypes = restype, argtypes
-            self.functions[name] = function
-
-    def __getitem__(self, name: str):
-        return self.functions[name]
+        super().__init__(path, SIGNATURES)

@@ -169,45 +169,19 @@ class Sequence3(base.Sequence):
         self.refused: list[Instance3] = []  # instances that refused a call since their last OK
         self.state_phase: dict[int, str] = {}  # the phase of the instance when a state was got
 
-    # -- the call and its oracles --
+    # -- the call and its oracles (fmi_fuzz.Sequence.call, with FMI 3.0's names) --
 
-    def call(self, name, inst, args, desc="", expect=None):
-        sink = self.ctx.sink
-        before = len(sink.records)
-        if self.verbose:
-            print(f"  [{self.calls:3d}] {name}({desc})")
-        result = self.lib[name](*args)
-        self.calls += 1
-        messages = sink.records[before:]
-        if name.startswith("fmi3Instantiate") or name in ("fmi3FreeInstance", "fmi3GetVersion"):
-            return result, messages
-        status = result
-        label = F3.STATUS_NAMES[status] if 0 <= status < 5 else str(status)
-        self.statuses[name][label] += 1
-        self.digest.update(f"{name}:{status}:{len(messages)};".encode())
-        if self.verbose:
-            print(f"        -> {label}")
-            for m in messages:
-                text = (m[4] or b"")[:300].decode("utf-8", "replace")
-                print(f"      log[{m[2]}] {(m[3] or b'').decode()}: {text}")
-        if not 0 <= status <= 4:
-            self.finding("status_out_of_range", name, desc, status)
-        if inst is not None and inst.has_logger:
-            if status in (F3.ERROR, F3.FATAL):
-                self.errors_checked += 1
-                if not messages:
-                    self.finding("error_unlogged", name, desc, status)
-            elif status in (F3.WARNING, F3.DISCARD) and not messages:
-                self.warn_unlogged += 1
-            if any(m[0] != inst.env for m in messages):
-                self.misrouted += 1
-        if expect is not None and status != expect:
-            self.finding("oracle", name, f"expected {F3.STATUS_NAMES[expect]}: {desc}", status)
-        if inst is not None and isinstance(inst, Instance3):
-            self.track(inst, name, status, messages, natural=self.good)
-        return status, messages
+    STATUS_NAMES = F3.STATUS_NAMES
+    NOT_A_STATUS = ("fmi3InstantiateCoSimulation", "fmi3InstantiateModelExchange",
+                    "fmi3InstantiateScheduledExecution", "fmi3FreeInstance", "fmi3GetVersion")
 
-    def track(self, inst, name, status, messages, natural):
+    def track(self, inst, name, status, messages):
+        """The instance's phase after a call; an instance that refused a natural call is
+        listed in `refused` until it succeeds at one. (The FMI 2.0 instance handed to FMI 3.0
+        functions has no phase.)"""
+        if not isinstance(inst, Instance3):
+            return
+        natural = self.good
         if status == OK:
             if name in PHASE_AFTER_OK:
                 inst.phase, inst.sure = PHASE_AFTER_OK[name], True

@@ -145,15 +145,16 @@ class FmuInfo:
         return [v for v in self.variables if v.type == type_]
 
 
-def _number(text: str | None) -> float | None:
+def number(text: str | None) -> float | None:
     return None if text is None else float(text)
 
 
-def unpack(fmu_path: pathlib.Path, into: pathlib.Path) -> FmuInfo:
-    """Unzips ``fmu_path`` into ``into`` and reads its modelDescription.xml."""
+def unpack(fmu_path: pathlib.Path, into: pathlib.Path, read=None):
+    """Unzips ``fmu_path`` into ``into`` and reads its modelDescription.xml with ``read``
+    (``unpack_existing``: FMI 2.0; fmi3_ctypes passes its own)."""
     with zipfile.ZipFile(fmu_path) as archive:
         archive.extractall(into)
-    return unpack_existing(into, fmu_path)
+    return (read or unpack_existing)(into, fmu_path)
 
 
 def unpack_existing(into: pathlib.Path, fmu_path: pathlib.Path) -> FmuInfo:
@@ -172,8 +173,8 @@ def unpack_existing(into: pathlib.Path, fmu_path: pathlib.Path) -> FmuInfo:
                 type=typed.tag,
                 causality=sv.get("causality", "local"),
                 variability=sv.get("variability", "continuous"),
-                min=_number(typed.get("min")),
-                max=_number(typed.get("max")),
+                min=number(typed.get("min")),
+                max=number(typed.get("max")),
             )
         )
     experiment = root.find("DefaultExperiment")
@@ -194,13 +195,14 @@ def unpack_existing(into: pathlib.Path, fmu_path: pathlib.Path) -> FmuInfo:
 
 
 class Library:
-    """The 34 functions of one FMU's shared library, typed as in SIGNATURES."""
+    """The functions of one FMU's shared library, typed as in ``signatures`` (SIGNATURES: the
+    34 of FMI 2.0)."""
 
-    def __init__(self, path: pathlib.Path):
+    def __init__(self, path: pathlib.Path, signatures=None):
         # RTLD_LOCAL (the default): two FMUs in one process do not see each other's symbols.
         self.dll = ctypes.CDLL(str(path))
         self.functions = {}
-        for name, (restype, argtypes) in SIGNATURES.items():
+        for name, (restype, argtypes) in (signatures or SIGNATURES).items():
             function = getattr(self.dll, name)
             function.restype = restype
             function.argtypes = argtypes

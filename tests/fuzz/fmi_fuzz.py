@@ -296,6 +296,11 @@ class Context:
 
 
 class Sequence:
+    # The status names of the FMI version called (a status outside them is a finding), and the
+    # functions whose result is not a status.
+    STATUS_NAMES = F.STATUS_NAMES
+    NOT_A_STATUS = ("fmi2Instantiate", "fmi2FreeInstance", "fmi2GetTypesPlatform", "fmi2GetVersion")
+
     def __init__(self, ctx: Context, index: int, verbose: bool = False):
         self.ctx = ctx
         self.info = ctx.info
@@ -347,14 +352,19 @@ class Sequence:
         result = self.lib[name](*args)
         self.calls += 1
         messages = sink.records[before:]
-        if name in ("fmi2Instantiate", "fmi2FreeInstance", "fmi2GetTypesPlatform", "fmi2GetVersion"):
+        if name in self.NOT_A_STATUS:
             return result, messages
         status = result
-        self.statuses[name][F.STATUS_NAMES[status] if 0 <= status < 6 else str(status)] += 1
+        names = self.STATUS_NAMES
+        label = names[status] if 0 <= status < len(names) else str(status)
+        self.statuses[name][label] += 1
         self.digest.update(f"{name}:{status}:{len(messages)};".encode())
         if self.verbose:
-            print(f"        -> {F.STATUS_NAMES[status] if 0 <= status < 6 else status}")
-        if not 0 <= status <= 5:
+            print(f"        -> {label}")
+            for m in messages:
+                text = (m[4] or b"")[:300].decode("utf-8", "replace")
+                print(f"      log[{m[2]}] {(m[3] or b'').decode()}: {text}")
+        if not 0 <= status < len(names):
             self.finding("status_out_of_range", name, desc, status)
         if inst is not None and inst.has_logger:
             if status in (F.ERROR, F.FATAL):
@@ -366,22 +376,26 @@ class Sequence:
             if any(m[0] != inst.env for m in messages):
                 self.misrouted += 1
         if expect is not None and status != expect:
-            self.finding("oracle", name, f"expected {F.STATUS_NAMES[expect]}: {desc}", status)
+            self.finding("oracle", name, f"expected {names[expect]}: {desc}", status)
         if inst is not None:
-            if status == F.OK and name in PHASE_AFTER_OK:
-                inst.phase = PHASE_AFTER_OK[name]
-            elif status == F.FATAL:
-                inst.phase = "fatal"
-            elif name == "fmi2DoStep" and status == F.DISCARD:
-                inst.phase = "stepFailed"
-            elif status == F.ERROR and messages:
-                # "... is not allowed in state X ...": the layer names the state; resync.
-                m = STATE_IN_MESSAGE.search(messages[0][4] or b"")
-                if m and m.group(1).decode() in PHASE_OF_STATE:
-                    inst.phase = PHASE_OF_STATE[m.group(1).decode()]
-            elif name == "fmi2SetFMUstate" and status == F.OK:
-                inst.phase = "step"  # most saved states are; a wrong guess only costs an Error
+            self.track(inst, name, status, messages)
         return status, messages
+
+    def track(self, inst: Instance, name: str, status: int, messages: list) -> None:
+        """The instance's phase after a call that returned `status` with `messages`."""
+        if status == F.OK and name in PHASE_AFTER_OK:
+            inst.phase = PHASE_AFTER_OK[name]
+        elif status == F.FATAL:
+            inst.phase = "fatal"
+        elif name == "fmi2DoStep" and status == F.DISCARD:
+            inst.phase = "stepFailed"
+        elif status == F.ERROR and messages:
+            # "... is not allowed in state X ...": the layer names the state; resync.
+            m = STATE_IN_MESSAGE.search(messages[0][4] or b"")
+            if m and m.group(1).decode() in PHASE_OF_STATE:
+                inst.phase = PHASE_OF_STATE[m.group(1).decode()]
+        elif name == "fmi2SetFMUstate" and status == F.OK:
+            inst.phase = "step"  # most saved states are; a wrong guess only costs an Error
 
     # -- argument generators --
 

@@ -34,10 +34,12 @@ def present() -> list:
     return [fmu_path(n) for n in FMUS]
 
 
-def fuzz(tmp_path, fmus, sequences=SEQUENCES, seed=SEED) -> dict:
-    out = tmp_path / f"fuzz-{seed}-{sequences}-{len(fmus)}.json"
+def fuzz(tmp_path, fmus, sequences=SEQUENCES, seed=SEED, script=FUZZ) -> dict:
+    """The JSON summary of `script` (this fuzzer, or test_fuzz3's FMI 3.0 one) run on `fmus`,
+    with its console report under "stdout"."""
+    out = tmp_path / f"{script.stem}-{seed}-{sequences}-{len(fmus)}.json"
     done = subprocess.run(
-        [sys.executable, str(FUZZ), "--sequences", str(sequences), "--seed", str(seed),
+        [sys.executable, str(script), "--sequences", str(sequences), "--seed", str(seed),
          "--timeout", str(TIMEOUT_S), "--json", str(out),
          *map(str, fmus)],
         capture_output=True, text=True, timeout=900,

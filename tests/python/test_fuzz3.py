@@ -9,12 +9,9 @@ same summary. The longer run is
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
-
 import pytest
 
+import test_fuzz
 from conftest import REPO_ROOT, fmu_path
 
 FUZZ = REPO_ROOT / "tests" / "fuzz" / "fmi3_fuzz.py"
@@ -26,7 +23,6 @@ SETTABLE_ARRAY = {"CiscreaAuv"}
 WITH_ARRAY = {"CiscreaAuv", "SmrcController"}
 SEQUENCES = 300
 SEED = 1
-TIMEOUT_S = 5.0  # per sequence; a normal one takes milliseconds
 # "Deep": with 300 sequences of 1..80 calls (about 12 000 calls) of which a fifth to nine
 # tenths are the natural next call of an instance's state, a path that works gives far more
 # than this many successes of each natural call; one that is stuck (refused instantiation,
@@ -36,16 +32,7 @@ SOME = 10
 
 
 def fuzz(tmp_path, fmus, sequences=SEQUENCES, seed=SEED) -> dict:
-    out = tmp_path / f"fuzz3-{seed}-{sequences}-{len(fmus)}.json"
-    done = subprocess.run(
-        [sys.executable, str(FUZZ), "--sequences", str(sequences), "--seed", str(seed),
-         "--timeout", str(TIMEOUT_S), "--json", str(out), *map(str, fmus)],
-        capture_output=True, text=True, timeout=600,
-    )
-    assert out.exists(), done.stdout + done.stderr
-    summary = json.loads(out.read_text())
-    summary["stdout"] = done.stdout
-    return summary
+    return test_fuzz.fuzz(tmp_path, fmus, sequences, seed, script=FUZZ)
 
 
 @pytest.fixture(scope="module")

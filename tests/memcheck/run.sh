@@ -90,29 +90,39 @@ EOF
 }
 
 failures=0
-# valgrind memcheck of the driver's cycles; $1 = kept (library loaded until exit) or unload
-# (dlclosed before exit). Uses run_one's locals id, guid, dir, lib, in, out, h, panic_arg.
-memcheck_one() {
-    local log="$work/$id.valgrind-$1.txt" unload=() what="library kept loaded"
-    if [[ "$1" == unload ]]; then
-        unload=(env DRIVER_DLCLOSE=1)
-        what="library dlclosed before exit"
-    fi
-    echo "== memcheck $id: $cycles cycles of $cycle_steps steps of $h s ($what)"
+# valgrind memcheck of one command: valgrind_check LOG VERDICT DETAIL LIBRARY COMMAND...
+# prints "VERDICT: PASS (DETAIL)" when valgrind reports no error and nothing lost, else
+# "VERDICT: FAIL (DETAIL)" with the leaks' stacks (and counts a failure); then valgrind's heap
+# summary. LIBRARY is kept (loaded until exit) or unload (DRIVER_DLCLOSE=1: dlclosed before
+# exit, for driver.c and interfaces.c alike).
+valgrind_check() {
+    local log="$1" verdict="$2" detail="$3" unload=()
+    [[ "$4" == unload ]] && unload=(env DRIVER_DLCLOSE=1)
+    shift 4
     if "${unload[@]}" valgrind --leak-check=full --errors-for-leak-kinds="$lost_kinds" \
         --show-leak-kinds="$lost_kinds" --keep-debuginfo=yes --error-exitcode=1 \
-        --log-file="$log" "$driver" cycles "$lib" "$guid" "$dir/resources" "$cycles" \
-        "$cycle_steps" "$h" "$in" "$out" "${panic_arg[@]}" \
+        --log-file="$log" "$@" \
         && grep -q "ERROR SUMMARY: 0 errors" "$log" \
         && ! grep -E "(definitely|indirectly|possibly) lost: [1-9]" "$log" >/dev/null; then
-        echo "memcheck $id: PASS ($what)"
+        echo "$verdict: PASS ($detail)"
     else
-        echo "memcheck $id: FAIL ($what)"
+        echo "$verdict: FAIL ($detail)"
         sed -n -E '/(definitely|indirectly|possibly) lost in/,/^==[0-9]*== $/p' "$log" | head -60
         failures=$((failures + 1))
     fi
     grep -E "total heap usage|All heap blocks were freed|definitely lost:|indirectly lost:|possibly lost:|still reachable:|ERROR SUMMARY" \
         "$log" | sed -E "s/^==[0-9]+== +/  valgrind: /" || true
+}
+
+# valgrind memcheck of the driver's cycles; $1 = kept (library loaded until exit) or unload
+# (dlclosed before exit). Uses run_one's locals id, guid, dir, lib, in, out, h, panic_arg.
+memcheck_one() {
+    local what="library kept loaded"
+    [[ "$1" == unload ]] && what="library dlclosed before exit"
+    echo "== memcheck $id: $cycles cycles of $cycle_steps steps of $h s ($what)"
+    valgrind_check "$work/$id.valgrind-$1.txt" "memcheck $id" "$what" "$1" \
+        "$driver" cycles "$lib" "$guid" "$dir/resources" "$cycles" "$cycle_steps" "$h" "$in" \
+        "$out" "${panic_arg[@]}"
 }
 
 run_one() {
@@ -217,23 +227,10 @@ run_interfaces() {
         any=1
         lib="$dir/binaries/$bindir/$id.so"
         for unload in kept unload; do
-            local log="$work/$name.$kind.valgrind-$unload.txt" env_unload=()
-            [[ "$unload" == unload ]] && env_unload=(env DRIVER_DLCLOSE=1)
             echo "== interfaces memcheck $kind $id: $cycles cycles of $cycle_steps steps of $h s (library $unload)"
-            if "${env_unload[@]}" valgrind --leak-check=full --errors-for-leak-kinds="$lost_kinds" \
-                --show-leak-kinds="$lost_kinds" --keep-debuginfo=yes --error-exitcode=1 \
-                --log-file="$log" "$interfaces" "$kind" cycles "$lib" "$token" "$dir/resources" \
-                "$cycles" "$cycle_steps" "$h" "$in" "$out" "$nx" \
-                && grep -q "ERROR SUMMARY: 0 errors" "$log" \
-                && ! grep -E "(definitely|indirectly|possibly) lost: [1-9]" "$log" >/dev/null; then
-                echo "interfaces memcheck $kind $id: PASS (library $unload)"
-            else
-                echo "interfaces memcheck $kind $id: FAIL (library $unload)"
-                sed -n -E '/(definitely|indirectly|possibly) lost in/,/^==[0-9]*== $/p' "$log" | head -60
-                failures=$((failures + 1))
-            fi
-            grep -E "total heap usage|All heap blocks were freed|definitely lost:|indirectly lost:|possibly lost:|ERROR SUMMARY" \
-                "$log" | sed -E "s/^==[0-9]+== +/  valgrind: /" || true
+            valgrind_check "$work/$name.$kind.valgrind-$unload.txt" "interfaces memcheck $kind $id" \
+                "library $unload" "$unload" "$interfaces" "$kind" cycles "$lib" "$token" \
+                "$dir/resources" "$cycles" "$cycle_steps" "$h" "$in" "$out" "$nx"
         done
         echo "== interfaces threads $kind $id: $threads instances x $thread_steps steps"
         if "$interfaces" "$kind" threads "$lib" "$token" "$dir/resources" "$threads" \

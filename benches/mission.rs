@@ -10,6 +10,15 @@
 //!   `ciscrea_physics::Vehicle`, no FMI; [`native_mission`], kept here as the baseline
 //!   only): the cost of the FMUs and the master.
 //!
+//! - `mission_master_vs_native_at_ts` and `mission_master_vs_native_same_grid` (information,
+//!   no target): where `mission_master_vs_native` comes from. The first runs the master at the
+//!   controller's sample period T_s, so that it exchanges values as often as the native loop
+//!   (1,000 times); the second compares the master at its default step with a native loop
+//!   that also exchanges at that step ([`native_mission_on_grid`]: the vehicle stepped and its
+//!   pose read every 10 ms, the controller sampled every T_s). Each pair computes the same
+//!   numbers: `main` checks that the two maximum tracking errors are the same to the bit
+//!   before timing them.
+//!
 //! Run with `cargo bench --bench mission` (or `scripts/bench`). With `--profile` it runs
 //! one mission of each kind, untimed, in [`profile_master`] and [`profile_native`], for
 //! `valgrind --tool=callgrind` (docs/performance.md, "Profiling the FMUs"): instruction counts
@@ -36,7 +45,7 @@ const REAL_TIME_TARGET: f64 = 5000.0;
 /// vehicle stepped natively (issue 14: "within 1.5x of native, on the same run").
 const MASTER_VS_NATIVE_TARGET: f64 = 1.5;
 
-fn master_setup() -> CoSimulation {
+fn master_setup(step_s: Option<f64>) -> CoSimulation {
     let mut sim = CoSimulation::new();
     sim.add("controller", harness::load_fmu("SmrcController")).unwrap();
     sim.add("plant", harness::load_fmu("CiscreaAuv")).unwrap();
@@ -50,7 +59,17 @@ fn master_setup() -> CoSimulation {
             VariablePath::parse("controller.tracking_error").unwrap(),
         ]))
         .log_options(LogOptions { echo_from: Some(LogStatus::Error), debug_logging: false });
+    if let Some(step_s) = step_s {
+        sim.step_size(step_s);
+    }
     sim
+}
+
+/// The largest recorded `controller.tracking_error` of a mission through the master.
+fn master_max_error(sim: &CoSimulation) -> f64 {
+    let result = sim.run().expect("the mission runs");
+    let column = result.column("controller.tracking_error").expect("recorded");
+    column.into_iter().fold(0.0, f64::max)
 }
 
 /// The measurement the plant FMU's outputs give (the controller FMU's 12 inputs), read
@@ -86,6 +105,31 @@ fn native_mission() -> f64 {
     max_error
 }
 
+/// The same mission natively on the master's communication grid of `step_s` (a divisor of
+/// T_s): the vehicle stepped `step_s` at a time and its pose read after every step, as the
+/// master reads the plant's outputs; the controller sampled at every T_s (the controller FMU
+/// computes only at its samples and holds its outputs in between).
+fn native_mission_on_grid(step_s: f64) -> f64 {
+    let params = ControllerParams::default();
+    let path = load_path(BENCHMARK.name, None).unwrap();
+    let mut controller = Controller::new(params, path).unwrap();
+    let mut vehicle = Vehicle::new(VehicleParams::default()).unwrap();
+    let per_sample = (params.sample_period_s / step_s).round() as u64;
+    let steps = (SIMULATED_S / step_s).round() as u64;
+    let mut measurement = measure(&vehicle);
+    let mut max_error: f64 = 0.0;
+    for k in 0..steps {
+        if k % per_sample == 0 {
+            let output = controller.step(&measurement);
+            max_error = max_error.max(output.tracking_error_m);
+            vehicle.set_commands(output.thruster_cmd);
+        }
+        vehicle.step(step_s).unwrap();
+        measurement = black_box(measure(&vehicle));
+    }
+    max_error
+}
+
 /// One mission through the FMUs and the master (the subject), for the profile.
 #[inline(never)]
 fn profile_master(sim: &CoSimulation) {
@@ -99,7 +143,7 @@ fn profile_native() {
 }
 
 fn main() {
-    let sim = master_setup();
+    let sim = master_setup(None);
     let result = sim.run().expect("the mission runs");
     let last_time = result.row(result.rows() - 1)[0];
     assert!(
@@ -137,6 +181,7 @@ fn main() {
         target: Target::AtLeast(REAL_TIME_TARGET),
     }
     .report();
+    let master_vs_native = comparison.ratio;
     Figure {
         key: "mission_master_vs_native",
         subject: "the same mission through the FMUs and the master".to_string(),
@@ -150,4 +195,80 @@ fn main() {
         target: Target::AtMost(MASTER_VS_NATIVE_TARGET),
     }
     .report();
+    decomposition(&sim, master_vs_native);
+}
+
+/// The two information figures of the module doc: the same computation on both sides of
+/// each, checked to the bit first.
+fn decomposition(sim: &CoSimulation, master_vs_native: f64) {
+    let sample_period_s = ControllerParams::default().sample_period_s;
+    let at_ts = master_setup(Some(sample_period_s));
+    let step_s = sim.effective_step();
+    let (master_ts, native) = (master_max_error(&at_ts), native_mission());
+    assert_eq!(
+        master_ts.to_bits(),
+        native.to_bits(),
+        "the master at T_s computes the native mission ({master_ts} m against {native} m)"
+    );
+    let (master, grid) = (master_max_error(sim), native_mission_on_grid(step_s));
+    assert_eq!(
+        master.to_bits(),
+        grid.to_bits(),
+        "the master at {step_s} s computes the native mission on that grid ({master} m \
+         against {grid} m)"
+    );
+    let at_ts_comparison = interleaved(
+        MISSION_ROUNDS,
+        || {
+            black_box(at_ts.run().unwrap());
+        },
+        || {
+            black_box(native_mission());
+        },
+    );
+    Figure {
+        key: "mission_master_vs_native_at_ts",
+        subject: format!(
+            "the mission through the FMUs and the master at step T_s = {sample_period_s} s"
+        ),
+        subject_value: at_ts_comparison.subject_ns * 1e-6,
+        subject_unit: "ms",
+        baseline: "the native mission (as in mission_master_vs_native)".to_string(),
+        baseline_value: at_ts_comparison.baseline_ns * 1e-6,
+        baseline_unit: "ms",
+        figure: at_ts_comparison.ratio,
+        figure_unit: "x",
+        target: Target::None,
+    }
+    .report();
+    let grid_comparison = interleaved(
+        MISSION_ROUNDS,
+        || {
+            black_box(sim.run().unwrap());
+        },
+        || {
+            black_box(native_mission_on_grid(step_s));
+        },
+    );
+    Figure {
+        key: "mission_master_vs_native_same_grid",
+        subject: format!("the mission through the FMUs and the master at step {step_s} s"),
+        subject_value: grid_comparison.subject_ns * 1e-6,
+        subject_unit: "ms",
+        baseline: format!(
+            "the native mission exchanging every {step_s} s (vehicle stepped and read every {step_s} s)"
+        ),
+        baseline_value: grid_comparison.baseline_ns * 1e-6,
+        baseline_unit: "ms",
+        figure: grid_comparison.ratio,
+        figure_unit: "x",
+        target: Target::None,
+    }
+    .report();
+    println!(
+        "mission_master_vs_native {master_vs_native:.3} x = (master at {step_s} s / native on \
+         that grid) {:.3} x * (native on that grid / native at T_s) about {:.3} x",
+        grid_comparison.ratio,
+        master_vs_native / grid_comparison.ratio
+    );
 }

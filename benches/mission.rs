@@ -217,8 +217,10 @@ fn decomposition(sim: &CoSimulation, master_vs_native: f64) {
         "the master at {step_s} s computes the native mission on that grid ({master} m \
          against {grid} m)"
     );
-    let at_ts_comparison = interleaved(
-        MISSION_ROUNDS,
+    info_figure(
+        "mission_master_vs_native_at_ts",
+        format!("the mission through the FMUs and the master at step T_s = {sample_period_s} s"),
+        "the native mission (as in mission_master_vs_native)".to_string(),
         || {
             black_box(at_ts.run().unwrap());
         },
@@ -226,23 +228,12 @@ fn decomposition(sim: &CoSimulation, master_vs_native: f64) {
             black_box(native_mission());
         },
     );
-    Figure {
-        key: "mission_master_vs_native_at_ts",
-        subject: format!(
-            "the mission through the FMUs and the master at step T_s = {sample_period_s} s"
+    let grid_comparison = info_figure(
+        "mission_master_vs_native_same_grid",
+        format!("the mission through the FMUs and the master at step {step_s} s"),
+        format!(
+            "the native mission exchanging every {step_s} s (vehicle stepped and read every {step_s} s)"
         ),
-        subject_value: at_ts_comparison.subject_ns * 1e-6,
-        subject_unit: "ms",
-        baseline: "the native mission (as in mission_master_vs_native)".to_string(),
-        baseline_value: at_ts_comparison.baseline_ns * 1e-6,
-        baseline_unit: "ms",
-        figure: at_ts_comparison.ratio,
-        figure_unit: "x",
-        target: Target::None,
-    }
-    .report();
-    let grid_comparison = interleaved(
-        MISSION_ROUNDS,
         || {
             black_box(sim.run().unwrap());
         },
@@ -250,25 +241,36 @@ fn decomposition(sim: &CoSimulation, master_vs_native: f64) {
             black_box(native_mission_on_grid(step_s));
         },
     );
-    Figure {
-        key: "mission_master_vs_native_same_grid",
-        subject: format!("the mission through the FMUs and the master at step {step_s} s"),
-        subject_value: grid_comparison.subject_ns * 1e-6,
-        subject_unit: "ms",
-        baseline: format!(
-            "the native mission exchanging every {step_s} s (vehicle stepped and read every {step_s} s)"
-        ),
-        baseline_value: grid_comparison.baseline_ns * 1e-6,
-        baseline_unit: "ms",
-        figure: grid_comparison.ratio,
-        figure_unit: "x",
-        target: Target::None,
-    }
-    .report();
     println!(
         "mission_master_vs_native {master_vs_native:.3} x = (master at {step_s} s / native on \
          that grid) {:.3} x * (native on that grid / native at T_s) about {:.3} x",
         grid_comparison.ratio,
         master_vs_native / grid_comparison.ratio
     );
+}
+
+/// `subject` against `baseline`, whole missions interleaved, reported as an information
+/// figure in ms; the comparison is returned.
+fn info_figure(
+    key: &'static str,
+    subject: String,
+    baseline: String,
+    run_subject: impl FnMut(),
+    run_baseline: impl FnMut(),
+) -> harness::Comparison {
+    let comparison = interleaved(MISSION_ROUNDS, run_subject, run_baseline);
+    Figure {
+        key,
+        subject,
+        subject_value: comparison.subject_ns * 1e-6,
+        subject_unit: "ms",
+        baseline,
+        baseline_value: comparison.baseline_ns * 1e-6,
+        baseline_unit: "ms",
+        figure: comparison.ratio,
+        figure_unit: "x",
+        target: Target::None,
+    }
+    .report();
+    comparison
 }

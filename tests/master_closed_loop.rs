@@ -44,8 +44,13 @@ fn column(result: &SimulationResult, instance: &str, name: &str) -> Vec<f64> {
 
 /// A loop on `path` recording the pose, lambda, lambda_dot and sigma too.
 fn flights(path: &str) -> MissionLoop {
+    flights_within(path, DEFAULT_E_MAX_M)
+}
+
+/// [`flights`] with the bound `e_max_m`.
+fn flights_within(path: &str, e_max_m: f64) -> MissionLoop {
     let fmus = Fmus::load(&mission::flight::dist_dir()).unwrap_or_else(|e| panic!("{e}"));
-    let mission = Mission::new(path, DEFAULT_E_MAX_M, TIME_LIMIT).unwrap();
+    let mission = Mission::new(path, e_max_m, TIME_LIMIT).unwrap();
     let mut record: Vec<VariablePath> =
         POSE.iter().map(|s| VariablePath::new(PLANT, s.name)).collect();
     record.extend([LAMBDA, LAMBDA_DOT, SIGMA].map(controller_path));
@@ -151,4 +156,50 @@ fn smrc_keeps_the_reference_moving_and_ends_at_the_path_end() {
         let commands = column(&result, CONTROLLER, &THRUSTER_CMD.name(i).to_string());
         assert!(commands.iter().all(|u| (low..=high).contains(u)));
     }
+}
+
+#[test]
+fn the_preview_takes_the_dive_turns_at_the_speed_its_thrust_share_plans_for() {
+    // The dive's two turns (radius 0.5 m, 26.6 degrees, in the vertical plane) at e_max =
+    // 0.4 m on the nominal plant: the error bound is far, so in each turn the reference
+    // slows to the preview's limit sqrt(a r) with a = k_u F_h / m_eff (docs/smrc.md, "Where
+    // ours differs"). F_h = 4 T_max cos 45 deg, the layout's surge force at full thrust
+    // (docs/plant.md); m_eff = m + the added sway mass. k_u through the FMU parameter.
+    let (radius_m, turn_rad) = (0.5, 1.5f64.atan2(3.0));
+    let tangent_m = radius_m * (turn_rad / 2.0).tan();
+    let arc_m = radius_m * turn_rad;
+    let first = 4.0 - tangent_m;
+    let second = first + arc_m + 3.0f64.hypot(1.5) - 2.0 * tangent_m;
+    let vehicle = ciscrea_physics::VehicleParams::default();
+    let surge_force_n = 4.0 * vehicle.thrust_max_n * std::f64::consts::FRAC_PI_4.cos();
+    let effective_mass_kg = vehicle.mass_kg + vehicle.added_mass[0].max(vehicle.added_mass[1]);
+    let mut flights = flights_within("dive", 0.4);
+    let k_u = flights.session().variable(&controller_path("preview_thrust_fraction")).unwrap();
+    let mut completion_s = Vec::new();
+    for thrust_share in [0.25, 0.5] {
+        flights.session_mut().set(k_u, thrust_share).unwrap();
+        let (metrics, result) =
+            flights.fly_recorded(Strategy::Smrc, DEFAULT_SPEED_NOMINAL_M_S).unwrap();
+        let limit_m_s = (thrust_share * surge_force_n * radius_m / effective_mass_kg).sqrt();
+        let (lambda, lambda_dot) =
+            (column(&result, CONTROLLER, LAMBDA), column(&result, CONTROLLER, LAMBDA_DOT));
+        for start in [first, second] {
+            let slowest = lambda
+                .iter()
+                .zip(&lambda_dot)
+                .filter(|(l, _)| (start..=start + arc_m).contains(*l))
+                .map(|(_, v)| *v)
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                (slowest - limit_m_s).abs() < 1e-3,
+                "k_u {thrust_share}, turn at {start:.3} m: slowest {slowest} m/s, limit {limit_m_s} m/s"
+            );
+        }
+        assert!(metrics.max_tracking_error_m <= 0.4, "{metrics:?}");
+        completion_s.push(metrics.completion_time_s.expect("the dive completes"));
+    }
+    assert!(
+        completion_s[0] > completion_s[1],
+        "planning with less thrust is slower: {completion_s:?}"
+    );
 }

@@ -19,9 +19,10 @@ const EVALUATION_SEED: u64 = 20_261_222;
 /// Worker threads: the CI machine's two cores.
 const JOBS: usize = 2;
 /// The cases (scenario, e_max in m) where T3 <= 1.05 T1b is NOT met yet, stated in
-/// docs/smrc.md ("Evaluation: the generated family"): the dive at the three loosest bounds
-/// (the fixed speed rides its heave saturation at 0.90-0.99 m/s, SMRC keeps the demands
-/// within full thrust). Every other case is held to the target.
+/// docs/smrc.md ("Evaluation: the generated family"): the dive at the three loosest bounds,
+/// on a weak plant (11.9 N thrusters, top surge speed 0.93 m/s) where the fixed speed runs
+/// its reference at 0.90-0.99 m/s with the thrusters clipping for up to 10 s and SMRC keeps
+/// the demands within full thrust. Every other case is held to the target.
 const KNOWN_SLOWER_THAN_T1B: [(u64, f64); 3] = [(44, 0.25), (44, 0.3), (44, 0.4)];
 
 fn line(c: &CaseResult) -> String {

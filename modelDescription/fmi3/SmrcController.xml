@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SmrcController" instantiationToken="{a442a00e-d096-5e86-b89a-74e12fc469b6}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SmrcController" instantiationToken="{637deb7e-121c-59fd-948e-719683b590b2}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="SmrcController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -99,8 +99,9 @@
     <Float64 name="kd_yaw" valueReference="213" description="PD heading-rate gain" causality="parameter" variability="fixed" initial="exact" unit="N.m.s/rad" start="2.0"/>
     <Float64 name="thrust_margin" valueReference="215" description="u_margin: sigma_u = u_margin - max_i |u_i| (used when thrust_margin_enabled)" causality="parameter" variability="fixed" initial="exact" unit="1" start="1.0"/>
     <Float64 name="preview_error_fraction" valueReference="217" description="k_e: the curvature preview's share of e_max for the PD's acceleration lag (0: off)" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.6"/>
+    <Float64 name="preview_thrust_fraction" valueReference="218" description="k_u: the share of the layout's horizontal force at full thrust the curvature preview plans its braking with (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.5"/>
     <Float64 name="dead_zone_compensation" valueReference="216" description="Width of the plant dead zone the allocation compensates (0: off)" causality="parameter" variability="fixed" initial="exact" unit="1" start="0.05"/>
-    <Float64 name="time" valueReference="218" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="219" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="100" dependencies=""/>

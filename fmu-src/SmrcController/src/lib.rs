@@ -28,7 +28,7 @@ type Output<T> = fn(&ControllerOutput) -> T;
 /// The Real parameters, at the value references the FMU has always had: (value reference,
 /// name, unit, meaning, where it lives).
 #[rustfmt::skip]
-const REAL_PARAMETERS: [(u32, &str, &str, &str, Field<f64>); 15] = [
+const REAL_PARAMETERS: [(u32, &str, &str, &str, Field<f64>); 16] = [
     (201, "speed_nominal", "m/s", "speed_nominal: the path speed where no constraint is active", |p| &mut p.smrc.speed_nominal_m_s),
     (202, "e_max", "m", "e_max: bound of the position tracking error", |p| &mut p.smrc.e_max_m),
     (204, "filter_bandwidth", "1/s", "gamma: bandwidth of the first-order filter on lambda_dot", |p| &mut p.smrc.filter_bandwidth_per_s),
@@ -43,6 +43,7 @@ const REAL_PARAMETERS: [(u32, &str, &str, &str, Field<f64>); 15] = [
     (213, "kd_yaw", "N.m.s/rad", "PD heading-rate gain", |p| &mut p.gains.kd_yaw_n_m_s_per_rad),
     (215, "thrust_margin", "1", "u_margin: sigma_u = u_margin - max_i |u_i| (used when thrust_margin_enabled)", |p| &mut p.smrc.thrust_margin),
     (217, "preview_error_fraction", "1", "k_e: the curvature preview's share of e_max for the PD's acceleration lag (0: off)", |p| &mut p.preview.error_fraction),
+    (218, "preview_thrust_fraction", "1", "k_u: the share of the layout's horizontal force at full thrust the curvature preview plans its braking with (> 0)", |p| &mut p.preview.thrust_fraction),
     (216, "dead_zone_compensation", "1", "Width of the plant dead zone the allocation compensates (0: off)", |p| &mut p.dead_zone_compensation),
 ];
 

@@ -376,10 +376,15 @@ fn bad_paths_and_parameters_are_refused_at_initialization_with_their_place() {
         let message = refused(&mut h);
         assert!(message.contains(expected), "{message}");
     }
-    let mut h = controller("benchmark");
-    ok(h.set_real("e_max", 0.0), &h);
-    let message = refused(&mut h);
-    assert!(message.contains("parameter e_max = 0 is out of range"), "{message}");
+    for (name, message) in [
+        ("e_max", "parameter e_max = 0 is out of range"),
+        ("preview_thrust_fraction", "parameter preview_thrust_fraction = 0 is out of range"),
+    ] {
+        let mut h = controller("benchmark");
+        ok(h.set_real(name, 0.0), &h);
+        let refusal = refused(&mut h);
+        assert!(refusal.contains(message), "{refusal}");
+    }
 }
 
 #[test]

@@ -11,7 +11,7 @@ use std::path::Path;
 use fmi2::{fmi2Error, fmi2OK, fmi2Status};
 use fmu_model::{FmuModel, ValueReference};
 
-use crate::fmu_state::{self, SavedState};
+use crate::fmu_state;
 use crate::fsm::{self, Function, State};
 use crate::instance::{Instance, InstantiateRequest};
 use crate::logging::{Categories, Logger, Record, Recorder};
@@ -218,17 +218,17 @@ impl<M: FmuModel> Harness<M> {
 
     /// fmi2GetFMUstate then fmi2SerializeFMUstate: the bytes an importer would keep.
     pub fn serialize_state(&mut self) -> Vec<u8> {
-        let inst = &self.instance;
-        let state = SavedState { model: inst.model.clone(), layer: inst.layer };
-        fmu_state::serialize(&inst.table.guid, &state).expect("the model's state serializes")
+        let state = self.instance.snapshot();
+        fmu_state::serialize(&self.instance.table.guid, &state)
+            .expect("the model's state serializes")
     }
 
     /// fmi2DeSerializeFMUstate then fmi2SetFMUstate: the instance continues from `bytes`.
     pub fn restore_state(&mut self, bytes: &[u8]) -> fmi2Status {
         let inst = &mut self.instance;
         match fmu_state::deserialize::<M>(bytes, &inst.table.guid) {
-            Ok(SavedState { model, layer }) => {
-                (inst.model, inst.layer) = (model, layer);
+            Ok(state) => {
+                inst.restore(state);
                 fmi2OK
             }
             Err(e) => inst.refuse(&format!("fmi2DeSerializeFMUstate: {e}")),

@@ -11,6 +11,7 @@ use fmu_model::{
 use serde::{Deserialize, Serialize};
 
 use crate::clock::Clock;
+use crate::fmu_state::SavedState;
 use crate::fsm::{Interface, State};
 use crate::logging::{LOG_CALLS, LOG_EVENTS, Logger, ModelLog};
 use crate::saved_states::SavedStates;
@@ -124,6 +125,10 @@ pub struct Instance<M: FmuModel> {
     /// What fmi2Instantiate's fmuType made this instance: Co-Simulation or Model Exchange
     /// (only for a model with continuous states, [`crate::model_exchange`]).
     pub interface: Interface,
+    /// The model's state, inputs or parameters changed since its last
+    /// [`FmuModel::update_outputs`]: the next read of a variable or of the FMU state runs it
+    /// first ([`Instance::refresh_outputs`]). Steps between two reads compute no outputs.
+    pub outputs_stale: bool,
 }
 
 /// What fmi2Instantiate passes, checked for NULL and UTF-8 already.
@@ -200,11 +205,10 @@ impl<M: FmuModel> Instance<M> {
         }
         let context =
             InstantiationContext { instance_name: request.instance_name.to_string(), resource_dir };
-        let mut model = match M::instantiate(&context) {
+        let model = match M::instantiate(&context) {
             Ok(model) => model,
             Err(e) => return fail(format!("the model refused: {}", e.message)),
         };
-        model.update_outputs();
         log.info_with(LOG_EVENTS, || {
             format!(
                 "{caller}: {} instance {:?} created",
@@ -224,7 +228,38 @@ impl<M: FmuModel> Instance<M> {
             saved_states: SavedStates::default(),
             fmi3: None,
             interface,
+            outputs_stale: true,
         }))
+    }
+
+    /// The model's state, inputs or parameters changed: its outputs are brought up to date
+    /// before the next read ([`Instance::refresh_outputs`]).
+    #[inline]
+    pub fn outputs_changed(&mut self) {
+        self.outputs_stale = true;
+    }
+
+    /// Before a read of variables or of the FMU state: [`FmuModel::update_outputs`], once
+    /// per change.
+    #[inline]
+    pub fn refresh_outputs(&mut self) {
+        if self.outputs_stale {
+            self.model.update_outputs();
+            self.outputs_stale = false;
+        }
+    }
+
+    /// The instance's state for fmi2GetFMUstate and its serialization, outputs up to date
+    /// (the same state gives the same bytes whatever was read before).
+    pub fn snapshot(&mut self) -> SavedState<M> {
+        self.refresh_outputs();
+        SavedState { model: self.model.clone(), layer: self.layer }
+    }
+
+    /// fmi2SetFMUstate and fmi2DeSerializeFMUstate: the instance continues from `state`.
+    pub fn restore(&mut self, state: SavedState<M>) {
+        (self.model, self.layer) = (state.model, state.layer);
+        self.outputs_changed();
     }
 
     /// An error of the model: logged, and the instance moves to the error or fatal state.
@@ -308,7 +343,7 @@ impl<M: FmuModel> Instance<M> {
         let mut log = ModelLog::new(&self.log);
         match self.model.exit_initialization(&self.context, &mut log) {
             Ok(()) => {
-                self.model.update_outputs();
+                self.outputs_changed();
                 self.layer.state = match self.interface {
                     Interface::CoSimulation => State::StepComplete,
                     Interface::ModelExchange => State::EventMode,
@@ -334,7 +369,7 @@ impl<M: FmuModel> Instance<M> {
         self.log.info_with(LOG_CALLS, || "fmi2Reset()".to_string());
         match self.model.reset(&self.context) {
             Ok(()) => {
-                self.model.update_outputs();
+                self.outputs_changed();
                 self.layer = LayerState::new();
                 fmi2OK
             }
@@ -400,7 +435,7 @@ impl<M: FmuModel> Instance<M> {
         let mut log = ModelLog::new(&self.log);
         match self.model.do_step(&request, &mut log) {
             Ok(outcome) => {
-                self.model.update_outputs();
+                self.outputs_changed();
                 self.layer.clock.advance(step_size);
                 if outcome.terminate {
                     self.layer.terminate_requested = true;

@@ -102,7 +102,7 @@ impl<M: FmuModel> Instance<M> {
             ));
         }
         self.model.set_continuous_states(x);
-        self.model.update_outputs();
+        self.outputs_changed();
         fmi2OK
     }
 

@@ -372,16 +372,12 @@ pub unsafe fn get_fmu_state<M: FmuModel>(
                 Ok(slot) => slot,
                 Err(e) => return bad_pointer(inst, function, "FMUstate", 1, e),
             };
+            let state = inst.snapshot();
             if slot.is_null() {
-                *slot = inst
-                    .saved_states
-                    .add(SavedState { model: inst.model.clone(), layer: inst.layer });
+                *slot = inst.saved_states.add(state);
             } else {
                 match saved_state(&mut inst.saved_states, *slot) {
-                    Ok(saved) => {
-                        saved.model = inst.model.clone();
-                        saved.layer = inst.layer;
-                    }
+                    Ok(saved) => *saved = state,
                     Err(message) => return inst.refuse(&format!("fmi2GetFMUstate: {message}")),
                 }
             }
@@ -409,8 +405,8 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: fmi2FMUsta
                     inst.refuse(&message)
                 }
                 Ok(saved) => {
-                    inst.model = saved.model.clone();
-                    inst.layer = saved.layer;
+                    let state = SavedState { model: saved.model.clone(), layer: saved.layer };
+                    inst.restore(state);
                     inst.log.info_with(LOG_EVENTS, || {
                         format!(
                             "fmi2SetFMUstate: restored the state at t = {} s ({})",

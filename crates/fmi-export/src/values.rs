@@ -126,6 +126,7 @@ pub fn get<M: FmuModel, T: Value, C>(
     if let Err(status) = check_lengths(inst, function, vrs.len(), out.len()) {
         return status;
     }
+    inst.refresh_outputs();
     let (table, model) = (&inst.table, &inst.model);
     for (slot, &vr) in out.iter_mut().zip(vrs) {
         match table.entry(vr).and_then(|entry| T::getter(&entry.access)) {
@@ -222,6 +223,7 @@ pub fn get_real<M: FmuModel>(
         inst.real_reads.vrs.clear();
         return plain(inst, out);
     }
+    inst.refresh_outputs();
     let (table, model) = (&inst.table, &inst.model);
     for step in &inst.real_reads.steps {
         match *step {
@@ -727,14 +729,14 @@ fn write_plain_reals<M>(
     Ok(())
 }
 
-/// After [`write`]: the model updates its outputs, and the status (a refusal of the model
-/// logged).
+/// After [`write`]: the outputs are due for an update, and the status (a refusal of the
+/// model logged).
 fn written_status<M: FmuModel>(
     inst: &mut Instance<M>,
     function: &str,
     written: Result<(), ModelError>,
 ) -> fmi2Status {
-    inst.model.update_outputs();
+    inst.outputs_changed();
     match written {
         Ok(()) => fmi2OK,
         Err(e) => model_refused(inst, function, &e),
@@ -788,6 +790,8 @@ mod tests {
         k: f64,
         c: f64,
         reads: Cell<u32>,
+        /// Calls of `update_outputs`.
+        updates: u32,
     }
 
     impl Gate {
@@ -830,6 +834,7 @@ mod tests {
     impl fmu_model::FmuModel for Gate {
         fn update_outputs(&mut self) {
             self.y = self.a + self.b;
+            self.updates += 1;
         }
         fn do_step(&mut self, _: &StepRequest, _: &mut dyn Log) -> ModelResult<StepOutcome> {
             Ok(StepOutcome::OK)
@@ -855,17 +860,64 @@ mod tests {
         assert_eq!(out[0], 2.5, "y = a + b = 2.5 + 0 after the set");
     }
 
+    /// The Real `vr` as an importer reads it.
+    fn read(h: &mut Harness<Gate>, vr: ValueReference) -> f64 {
+        let mut out = [0.0];
+        assert_eq!(h.get_reals(&[vr], &mut out), fmi2OK, "{}", h.last_message());
+        out[0]
+    }
+
+    #[test]
+    fn outputs_are_updated_once_per_change_and_only_when_read() {
+        let (mut h, [a, _, y]) = gate();
+        let read_y = |h: &mut Harness<Gate>| read(h, y);
+        let start = h.model().updates;
+        assert_eq!(h.set_reals(&[a], &[1.0]), fmi2OK);
+        assert_eq!(h.set_reals(&[a], &[2.0]), fmi2OK);
+        assert_eq!(h.model().updates, start, "sets compute no output");
+        assert_eq!((read_y(&mut h), read_y(&mut h)), (2.0, 2.0));
+        assert_eq!(h.model().updates, start + 1, "one update for two reads");
+        assert_eq!(h.exit_initialization(), fmi2OK);
+        for k in 0..3 {
+            assert_eq!(h.do_step(k as f64, 1.0), fmi2OK);
+        }
+        assert_eq!(h.model().updates, start + 1, "steps nobody reads compute no output");
+        assert_eq!(read_y(&mut h), 2.0);
+        assert_eq!(h.model().updates, start + 2);
+        // An FMU state is taken with its outputs up to date: the same bytes whether the
+        // outputs were read before or not.
+        assert_eq!(h.set_reals(&[a], &[4.0]), fmi2OK);
+        let mut read_first = Harness::<Gate>::new().unwrap();
+        let mut not_read = Harness::<Gate>::new().unwrap();
+        for g in [&mut read_first, &mut not_read] {
+            assert_eq!(g.enter_initialization(0.0, None), fmi2OK);
+            assert_eq!(g.set_reals(&[a], &[4.0]), fmi2OK);
+        }
+        assert_eq!(read_y(&mut read_first), 4.0);
+        assert_eq!(read_first.serialize_state(), not_read.serialize_state());
+        // A restored state's outputs are those of the state.
+        let bytes = read_first.serialize_state();
+        assert_eq!(h.set_reals(&[a], &[7.0]), fmi2OK);
+        assert_eq!(h.restore_state(&bytes), fmi2OK);
+        assert_eq!(read_y(&mut h), 4.0);
+    }
+
     #[test]
     fn a_model_refusal_sets_the_earlier_entries_back() {
-        let (mut h, [a, b, _]) = gate();
+        let (mut h, [a, b, y]) = gate();
+        // (a, b) as set, and y as an importer reads it (the layer updates it on read).
+        let state = |h: &mut Harness<Gate>| {
+            let y = read(h, y);
+            (h.model().a, h.model().b, y)
+        };
         assert_eq!(h.set_reals(&[a, b], &[1.0, 2.0]), fmi2OK);
-        assert_eq!((h.model().a, h.model().b, h.model().y), (1.0, 2.0, 3.0));
+        assert_eq!(state(&mut h), (1.0, 2.0, 3.0));
         assert_eq!(h.set_reals(&[a, b], &[5.0, B_LIMIT + 1.0]), fmi2Error);
         assert!(h.last_message().contains("b = 11 is too large"), "{}", h.last_message());
-        assert_eq!((h.model().a, h.model().b, h.model().y), (1.0, 2.0, 3.0), "a set back");
+        assert_eq!(state(&mut h), (1.0, 2.0, 3.0), "a set back");
         // The same batch within the model's limit is applied whole.
         assert_eq!(h.set_reals(&[a, b], &[5.0, B_LIMIT]), fmi2OK);
-        assert_eq!((h.model().a, h.model().b, h.model().y), (5.0, B_LIMIT, 5.0 + B_LIMIT));
+        assert_eq!(state(&mut h), (5.0, B_LIMIT, 5.0 + B_LIMIT));
     }
 
     #[test]

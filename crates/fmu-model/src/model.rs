@@ -179,9 +179,12 @@ pub trait FmuModel: Interface + Send + Clone + Serialize + DeserializeOwned {
     }
 
     /// Brings the output fields up to date with the state, inputs and parameters. The layer
-    /// calls it after instantiation and reset, after every accepted fmi2Set* call, after
-    /// initialization and after every step, so that outputs are computed once per change,
-    /// not once per read.
+    /// calls it before the first read of a variable (fmi2Get*, fmi3Get*) or of the FMU state
+    /// after a change (instantiation, reset, an accepted fmi2Set* call, the end of
+    /// initialization, a step, new continuous states, a restored FMU state), so that outputs
+    /// are computed once per change, not once per read, and not at all for steps nobody
+    /// reads. It must depend on the state, inputs and parameters only, and the model's other
+    /// methods must not rely on the fields it writes.
     fn update_outputs(&mut self) {}
 
     /// fmi2EnterInitializationMode.

@@ -29,7 +29,8 @@ pub struct CiscreaAuv {
     vehicle: Vehicle,
     /// Why the present `params` are refused, reported at fmi2ExitInitializationMode.
     params_error: Option<String>,
-    /// eta then nu of the state (`Vehicle::pose`), updated wherever the state changes.
+    /// eta then nu of the state (`Vehicle::pose`), brought up to date by `update_outputs`
+    /// before a read (a step that is not read converts no quaternion).
     pose: [f64; 12],
 }
 
@@ -37,10 +38,7 @@ impl CiscreaAuv {
     /// The vehicle of new parameters, same inputs (invalid ones wait for initialization's end).
     fn rebuild(&mut self) {
         match self.vehicle.reparametrized(self.params.clone()) {
-            Ok(vehicle) => {
-                (self.vehicle, self.params_error) = (vehicle, None);
-                self.pose = self.vehicle.pose();
-            }
+            Ok(vehicle) => (self.vehicle, self.params_error) = (vehicle, None),
             Err(error) => self.params_error = Some(error.to_string()),
         }
     }
@@ -135,6 +133,10 @@ impl FmuModel for CiscreaAuv {
         Ok(Self { params, vehicle, params_error: None, pose })
     }
 
+    fn update_outputs(&mut self) {
+        self.pose = self.vehicle.pose();
+    }
+
     fn exit_initialization(
         &mut self,
         _: &InstantiationContext,
@@ -162,7 +164,6 @@ impl FmuModel for CiscreaAuv {
 
     fn do_step(&mut self, request: &StepRequest, _log: &mut dyn Log) -> ModelResult<StepOutcome> {
         self.vehicle.step(request.step_size).map_err(|e| ModelError::error(e.to_string()))?;
-        self.pose = self.vehicle.pose();
         Ok(StepOutcome::OK)
     }
 
@@ -172,7 +173,6 @@ impl FmuModel for CiscreaAuv {
 
     fn set_continuous_states(&mut self, x: &[f64]) {
         self.vehicle.read_state_vector(x);
-        self.pose = self.vehicle.pose();
     }
 
     fn derivatives(&self, dx: &mut [f64]) {

@@ -165,6 +165,18 @@ class Raw:
     def errors(self, *words):
         return any(s == ERROR and all(w in m for w in words) for s, m in self.messages)
 
+    def restore_serialized(self, i, state, j):
+        """FMU state `state` of instance `i`, serialized, deserialized by instance `j` and
+        set there: `j` continues from it. Returns `j`'s FMU state (for fmi3FreeFMUState)."""
+        size = c_size_t()
+        assert self.dll.fmi3SerializedFMUStateSize(i, state, byref(size)) == OK
+        buffer = (ctypes.c_uint8 * size.value)()
+        assert self.dll.fmi3SerializeFMUState(i, state, buffer, size.value) == OK
+        copy = c_void_p()
+        assert self.dll.fmi3DeserializeFMUState(j, buffer, size.value, byref(copy)) == OK
+        assert self.dll.fmi3SetFMUState(j, copy) == OK
+        return copy
+
 
 def test_version_and_refused_instantiations(tmp_path):
     raw = Raw("CiscreaAuv", tmp_path)
@@ -231,14 +243,8 @@ def test_arrays_time_and_states(tmp_path):
         assert raw.step(i, k * h, h)[0] == OK
     assert raw.get(i, ["x", "y", "u"], 3)[1] == after
     # The serialized state into a second instance continues identically.
-    size = c_size_t()
-    assert raw.dll.fmi3SerializedFMUStateSize(i, state, byref(size)) == OK
-    buffer = (ctypes.c_uint8 * size.value)()
-    assert raw.dll.fmi3SerializeFMUState(i, state, buffer, size.value) == OK
     j = raw.instantiate()
-    copy = c_void_p()
-    assert raw.dll.fmi3DeserializeFMUState(j, buffer, size.value, byref(copy)) == OK
-    assert raw.dll.fmi3SetFMUState(j, copy) == OK
+    raw.restore_serialized(i, state, j)
     for k in range(100, 150):
         assert raw.step(j, k * h, h)[0] == OK
     assert raw.get(j, ["x", "y", "u"], 3)[1] == after

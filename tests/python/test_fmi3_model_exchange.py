@@ -221,14 +221,8 @@ def test_the_fmi3_model_exchange_state_machine(tmp_path):
     assert raw.vector("fmi3GetContinuousStates", i)[1] == saved
     assert raw.get(i, ["time"], 1) == (OK, [0.5])
     # ... and serialized into a second Model Exchange instance.
-    size = c_size_t()
-    assert raw.dll.fmi3SerializedFMUStateSize(i, state, byref(size)) == OK
-    buffer = (ctypes.c_uint8 * size.value)()
-    assert raw.dll.fmi3SerializeFMUState(i, state, buffer, size.value) == OK
     j = raw.instantiate_me()
-    copy = c_void_p()
-    assert raw.dll.fmi3DeserializeFMUState(j, buffer, size.value, byref(copy)) == OK
-    assert raw.dll.fmi3SetFMUState(j, copy) == OK
+    copy = raw.restore_serialized(i, state, j)
     assert raw.vector("fmi3GetContinuousStates", j)[1] == saved
     # Back to event mode and out.
     assert raw.dll.fmi3EnterEventMode(i) == OK

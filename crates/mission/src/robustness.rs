@@ -23,10 +23,11 @@ pub const THRUST_LOSS: f64 = 0.2;
 pub const CURRENT_M_S: f64 = 0.2;
 
 /// One wrong plant.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct WrongModel {
-    /// What differs from the nominal plant, e.g. `damping x0.7`.
-    pub name: &'static str,
+    /// What differs from the nominal plant, e.g. `damping x0.7` (made from the constants
+    /// above).
+    pub name: String,
     pub plant: PlantDraw,
 }
 
@@ -41,53 +42,41 @@ fn plant(change: impl FnOnce(&mut PlantDraw)) -> PlantDraw {
 /// bisection), then each error alone, then the errors that slow the vehicle all at once
 /// (more drag, more inertia, less thrust, and a current against the first leg).
 pub fn wrong_models() -> Vec<WrongModel> {
-    let thrust = PlantDraw::nominal().thrust_max_n * (1.0 - THRUST_LOSS);
+    let model = |name: String, plant: PlantDraw| WrongModel { name, plant };
+    let (damping_low, damping_high) = (1.0 - DAMPING_ERROR, 1.0 + DAMPING_ERROR);
+    let (mass_low, mass_high) = (1.0 - ADDED_MASS_ERROR, 1.0 + ADDED_MASS_ERROR);
+    let thrust_factor = 1.0 - THRUST_LOSS;
+    let thrust = PlantDraw::nominal().thrust_max_n * thrust_factor;
+    let currents =
+        [("north", 1.0, 0.0), ("east", 0.0, 1.0), ("south", -1.0, 0.0), ("west", 0.0, -1.0)];
     let current = |north: f64, east: f64| [CURRENT_M_S * north, CURRENT_M_S * east, 0.0];
-    vec![
-        WrongModel { name: "nominal", plant: PlantDraw::nominal() },
-        WrongModel {
-            name: "damping x0.7",
-            plant: plant(|p| p.damping_scale = 1.0 - DAMPING_ERROR),
+    let mut models = vec![
+        model("nominal".to_string(), PlantDraw::nominal()),
+        model(format!("damping x{damping_low}"), plant(|p| p.damping_scale = damping_low)),
+        model(format!("damping x{damping_high}"), plant(|p| p.damping_scale = damping_high)),
+        model(format!("added mass x{mass_low}"), plant(|p| p.added_mass_scale = mass_low)),
+        model(format!("added mass x{mass_high}"), plant(|p| p.added_mass_scale = mass_high)),
+        model(format!("thrust x{thrust_factor}"), plant(|p| p.thrust_max_n = thrust)),
+    ];
+    for (to, north, east) in currents {
+        models.push(model(
+            format!("current {CURRENT_M_S} m/s to {to}"),
+            plant(|p| p.current_ned_m_s = current(north, east)),
+        ));
+    }
+    models.push(model(
+        format!(
+            "all: damping x{damping_high}, added mass x{mass_high}, thrust x{thrust_factor}, \
+             current to south"
+        ),
+        PlantDraw {
+            added_mass_scale: mass_high,
+            damping_scale: damping_high,
+            thrust_max_n: thrust,
+            current_ned_m_s: current(-1.0, 0.0),
         },
-        WrongModel {
-            name: "damping x1.3",
-            plant: plant(|p| p.damping_scale = 1.0 + DAMPING_ERROR),
-        },
-        WrongModel {
-            name: "added mass x0.7",
-            plant: plant(|p| p.added_mass_scale = 1.0 - ADDED_MASS_ERROR),
-        },
-        WrongModel {
-            name: "added mass x1.3",
-            plant: plant(|p| p.added_mass_scale = 1.0 + ADDED_MASS_ERROR),
-        },
-        WrongModel { name: "thrust x0.8", plant: plant(|p| p.thrust_max_n = thrust) },
-        WrongModel {
-            name: "current 0.2 m/s to north",
-            plant: plant(|p| p.current_ned_m_s = current(1.0, 0.0)),
-        },
-        WrongModel {
-            name: "current 0.2 m/s to east",
-            plant: plant(|p| p.current_ned_m_s = current(0.0, 1.0)),
-        },
-        WrongModel {
-            name: "current 0.2 m/s to south",
-            plant: plant(|p| p.current_ned_m_s = current(-1.0, 0.0)),
-        },
-        WrongModel {
-            name: "current 0.2 m/s to west",
-            plant: plant(|p| p.current_ned_m_s = current(0.0, -1.0)),
-        },
-        WrongModel {
-            name: "all: damping x1.3, added mass x1.3, thrust x0.8, current to south",
-            plant: PlantDraw {
-                added_mass_scale: 1.0 + ADDED_MASS_ERROR,
-                damping_scale: 1.0 + DAMPING_ERROR,
-                thrust_max_n: thrust,
-                current_ned_m_s: current(-1.0, 0.0),
-            },
-        },
-    ]
+    ));
+    models
 }
 
 /// The two strategies on one wrong plant.
@@ -192,5 +181,28 @@ mod tests {
         let currents: Vec<_> =
             models.iter().filter(|m| m.name.starts_with("current")).map(|m| m.plant).collect();
         assert_eq!(currents.len(), 4);
+    }
+
+    #[test]
+    fn the_names_say_what_differs_as_the_robustness_table_reads() {
+        // The row names of docs/smrc.md's robustness tables, made from the constants.
+        let names: Vec<String> = wrong_models().into_iter().map(|m| m.name).collect();
+        let expected = [
+            "nominal",
+            "damping x0.7",
+            "damping x1.3",
+            "added mass x0.7",
+            "added mass x1.3",
+            "thrust x0.8",
+            "current 0.2 m/s to north",
+            "current 0.2 m/s to east",
+            "current 0.2 m/s to south",
+            "current 0.2 m/s to west",
+            "all: damping x1.3, added mass x1.3, thrust x0.8, current to south",
+        ];
+        assert_eq!(names, expected);
+        // North is +x, east +y in NED.
+        let east = &wrong_models()[7];
+        assert_eq!(east.plant.current_ned_m_s, [0.0, CURRENT_M_S, 0.0], "{}", east.name);
     }
 }

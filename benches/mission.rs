@@ -29,7 +29,9 @@ mod harness;
 use std::hint::black_box;
 
 use ciscrea_physics::{Vehicle, VehicleParams};
-use cosim_master::{CoSimulation, LogOptions, LogStatus, Recording, VariablePath};
+use cosim_master::{
+    CoSimulation, LogOptions, LogStatus, Recording, SimulationResult, VariablePath,
+};
 use harness::{Figure, Target, interleaved};
 use nalgebra::Vector3;
 use smrc_control::path::{BENCHMARK, load_path};
@@ -66,8 +68,7 @@ fn master_setup(step_s: Option<f64>) -> CoSimulation {
 }
 
 /// The largest recorded `controller.tracking_error` of a mission through the master.
-fn master_max_error(sim: &CoSimulation) -> f64 {
-    let result = sim.run().expect("the mission runs");
+fn max_error(result: &SimulationResult) -> f64 {
     let column = result.column("controller.tracking_error").expect("recorded");
     column.into_iter().fold(0.0, f64::max)
 }
@@ -89,26 +90,14 @@ fn measure(vehicle: &Vehicle) -> Measurement {
 /// (the plant integrates T_s in internal steps of 0.01 s, as the FMU does over ten steps of
 /// 0.01 s). Every other closed loop goes through the FMUs (the `mission` crate).
 fn native_mission() -> f64 {
-    let params = ControllerParams::default();
-    let path = load_path(BENCHMARK.name, None).unwrap();
-    let mut controller = Controller::new(params, path).unwrap();
-    let mut vehicle = Vehicle::new(VehicleParams::default()).unwrap();
-    let period = params.sample_period_s;
-    let samples = (SIMULATED_S / period).round() as u64;
-    let mut max_error: f64 = 0.0;
-    for _ in 0..samples {
-        let output = controller.step(&measure(&vehicle));
-        max_error = max_error.max(output.tracking_error_m);
-        vehicle.set_commands(output.thruster_cmd);
-        vehicle.step(period).unwrap();
-    }
-    max_error
+    native_mission_on_grid(ControllerParams::default().sample_period_s)
 }
 
-/// The same mission natively on the master's communication grid of `step_s` (a divisor of
-/// T_s): the vehicle stepped `step_s` at a time and its pose read after every step, as the
-/// master reads the plant's outputs; the controller sampled at every T_s (the controller FMU
-/// computes only at its samples and holds its outputs in between).
+/// The same mission natively on a communication grid of `step_s` (a divisor of T_s): the
+/// vehicle stepped `step_s` at a time and its pose read after every step, as the master
+/// reads the plant's outputs; the controller sampled at every T_s (the controller FMU
+/// computes only at its samples and holds its outputs in between). At `step_s` = T_s it is
+/// [`native_mission`].
 fn native_mission_on_grid(step_s: f64) -> f64 {
     let params = ControllerParams::default();
     let path = load_path(BENCHMARK.name, None).unwrap();
@@ -195,22 +184,22 @@ fn main() {
         target: Target::AtMost(MASTER_VS_NATIVE_TARGET),
     }
     .report();
-    decomposition(&sim, master_vs_native);
+    decomposition(&sim, &result, master_vs_native);
 }
 
 /// The two information figures of the module doc: the same computation on both sides of
 /// each, checked to the bit first.
-fn decomposition(sim: &CoSimulation, master_vs_native: f64) {
+fn decomposition(sim: &CoSimulation, result: &SimulationResult, master_vs_native: f64) {
     let sample_period_s = ControllerParams::default().sample_period_s;
     let at_ts = master_setup(Some(sample_period_s));
     let step_s = sim.effective_step();
-    let (master_ts, native) = (master_max_error(&at_ts), native_mission());
+    let (master_ts, native) = (max_error(&at_ts.run().unwrap()), native_mission());
     assert_eq!(
         master_ts.to_bits(),
         native.to_bits(),
         "the master at T_s computes the native mission ({master_ts} m against {native} m)"
     );
-    let (master, grid) = (master_max_error(sim), native_mission_on_grid(step_s));
+    let (master, grid) = (max_error(result), native_mission_on_grid(step_s));
     assert_eq!(
         master.to_bits(),
         grid.to_bits(),

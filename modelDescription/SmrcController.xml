@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SmrcController" guid="{637deb7e-121c-59fd-948e-719683b590b2}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SmrcController" guid="{12454cea-bef3-541c-a009-93c9940c35a4}" description="SMRC path-following controller for the Ciscrea AUV: PD tracking in the body frame, thrust allocation, sliding mode reference conditioning of the path speed; sampled at sample_period" author="The Ciscrea FMU developers" version="0.1.0" copyright="The Ciscrea FMU developers" license="MIT OR Apache-2.0" generationTool="fmu-exporter 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SmrcController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -199,7 +199,7 @@
     <ScalarVariable name="thrust_margin" valueReference="215" description="u_margin: sigma_u = u_margin - max_i |u_i| (used when thrust_margin_enabled)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="preview_error_fraction" valueReference="217" description="k_e: the curvature preview's share of e_max for the PD's acceleration lag (0: off)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="preview_error_fraction" valueReference="217" description="k_e: the curvature preview's share of e_max for the PD's acceleration lag; the rest, (1 - k_e) e_max, is the overshoot allowed past the path's end (0: off)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="preview_thrust_fraction" valueReference="218" description="k_u: the share of the layout's horizontal force at full thrust the curvature preview plans its braking with (&gt; 0)" causality="parameter" variability="fixed" initial="exact">

@@ -163,8 +163,11 @@ fn the_preview_takes_the_dive_turns_at_the_speed_its_thrust_share_plans_for() {
     // The dive's two turns (radius 0.5 m, 26.6 degrees, in the vertical plane) at e_max =
     // 0.4 m on the nominal plant: the error bound is far, so in each turn the reference
     // slows to the preview's limit sqrt(a r) with a = k_u F_h / m_eff (docs/smrc.md, "Where
-    // ours differs"). F_h = 4 T_max cos 45 deg, the layout's surge force at full thrust
-    // (docs/plant.md); m_eff = m + the added sway mass. k_u through the FMU parameter.
+    // ours differs"), and it reaches the path's end at v_end = sqrt(2 a delta), delta =
+    // (1 - k_e) e_max, braking at a on the way there. F_h = 4 T_max cos 45 deg, the
+    // layout's surge force at full thrust (docs/plant.md); m_eff = m + the added sway mass.
+    // k_u through the FMU parameter, k_e its default.
+    let e_max_m = 0.4;
     let (radius_m, turn_rad) = (0.5, 1.5f64.atan2(3.0));
     let tangent_m = radius_m * (turn_rad / 2.0).tan();
     let arc_m = radius_m * turn_rad;
@@ -173,14 +176,16 @@ fn the_preview_takes_the_dive_turns_at_the_speed_its_thrust_share_plans_for() {
     let vehicle = ciscrea_physics::VehicleParams::default();
     let surge_force_n = 4.0 * vehicle.thrust_max_n * std::f64::consts::FRAC_PI_4.cos();
     let effective_mass_kg = vehicle.mass_kg + vehicle.added_mass[0].max(vehicle.added_mass[1]);
-    let mut flights = flights_within("dive", 0.4);
+    let overshoot_m = (1.0 - smrc_control::params::tuned::PREVIEW_ERROR_FRACTION) * e_max_m;
+    let mut flights = flights_within("dive", e_max_m);
     let k_u = flights.session().variable(&controller_path("preview_thrust_fraction")).unwrap();
     let mut completion_s = Vec::new();
     for thrust_share in [0.25, 0.5] {
         flights.session_mut().set(k_u, thrust_share).unwrap();
         let (metrics, result) =
             flights.fly_recorded(Strategy::Smrc, DEFAULT_SPEED_NOMINAL_M_S).unwrap();
-        let limit_m_s = (thrust_share * surge_force_n * radius_m / effective_mass_kg).sqrt();
+        let a_m_s2 = thrust_share * surge_force_n / effective_mass_kg;
+        let limit_m_s = (a_m_s2 * radius_m).sqrt();
         let (lambda, lambda_dot) =
             (column(&result, CONTROLLER, LAMBDA), column(&result, CONTROLLER, LAMBDA_DOT));
         for start in [first, second] {
@@ -195,11 +200,67 @@ fn the_preview_takes_the_dive_turns_at_the_speed_its_thrust_share_plans_for() {
                 "k_u {thrust_share}, turn at {start:.3} m: slowest {slowest} m/s, limit {limit_m_s} m/s"
             );
         }
-        assert!(metrics.max_tracking_error_m <= 0.4, "{metrics:?}");
+        // The last sample before the end: lambda_dot is the braking profile's value at the
+        // previous sample's lambda, sqrt(v_end^2 + 2 a (L - lambda)), not 0.
+        let length_m = *lambda.last().unwrap();
+        let samples: Vec<(f64, f64)> =
+            lambda.iter().copied().zip(lambda_dot.iter().copied()).collect();
+        let last = samples.iter().rposition(|(l, _)| *l < length_m).unwrap();
+        let previous = samples[..last].iter().rposition(|s| *s != samples[last]).unwrap();
+        let end_speed_sq = 2.0 * a_m_s2 * overshoot_m;
+        let profile_m_s = (end_speed_sq + 2.0 * a_m_s2 * (length_m - samples[previous].0)).sqrt();
+        let arrival_m_s = samples[last].1;
+        assert!(
+            (arrival_m_s - profile_m_s).abs() < 1e-3 && arrival_m_s >= end_speed_sq.sqrt(),
+            "k_u {thrust_share}: arrives at {arrival_m_s} m/s, profile {profile_m_s} m/s, v_end {} m/s",
+            end_speed_sq.sqrt()
+        );
+        assert!(metrics.max_tracking_error_m <= e_max_m, "{metrics:?}");
         completion_s.push(metrics.completion_time_s.expect("the dive completes"));
     }
     assert!(
         completion_s[0] > completion_s[1],
         "planning with less thrust is slower: {completion_s:?}"
     );
+}
+
+#[test]
+fn past_the_end_the_vehicle_stops_within_the_bound() {
+    // The preview lets the reference reach the end at v_end (above), so the vehicle runs on
+    // past it as it stops. Flown beyond completion (no stop condition), for 20 s after the
+    // reference's time: the error after completion stays within e_max, on the dive and the
+    // benchmark, at the tightest and loosest bounds of the evaluation family.
+    for (path, e_max_m) in [("dive", 0.1), ("dive", 0.4), ("benchmark", 0.1), ("benchmark", 0.4)] {
+        let fmus = Fmus::load(&mission::flight::dist_dir()).unwrap_or_else(|e| panic!("{e}"));
+        let names = [controller::PATH_COMPLETE, controller::TRACKING_ERROR];
+        let mut sim = cosim_master::CoSimulation::new();
+        sim.add(CONTROLLER, fmus.controller.clone())
+            .unwrap()
+            .add(PLANT, fmus.plant.clone())
+            .unwrap()
+            .connect_by_name()
+            .record(cosim_master::Recording::Selected(
+                names.iter().map(|name| controller_path(name)).collect(),
+            ));
+        let mut session = sim.session().unwrap();
+        let mission = Mission::new(path, e_max_m, TIME_LIMIT).unwrap();
+        let mut set = |instance: &str, name: &str, value: cosim_master::Value| {
+            let variable = session.variable(&VariablePath::new(instance, name)).unwrap();
+            session.set(variable, value).unwrap();
+        };
+        set(CONTROLLER, controller::PATH, path.into());
+        set(CONTROLLER, controller::E_MAX, e_max_m.into());
+        set(CONTROLLER, controller::SMRC_ENABLED, true.into());
+        for (name, value) in mission::flight::PLANT_START_POSE.iter().zip(mission.start.values()) {
+            set(PLANT, name, value.into());
+        }
+        session.set_stop_time(mission.length_m / DEFAULT_SPEED_NOMINAL_M_S * 2.0 + 20.0);
+        let result = session.run().unwrap();
+        let complete = column(&result, CONTROLLER, controller::PATH_COMPLETE);
+        let error = column(&result, CONTROLLER, controller::TRACKING_ERROR);
+        let done = complete.iter().position(|c| *c != 0.0).expect("the path completes");
+        let after = error[done..].iter().copied().fold(0.0, f64::max);
+        assert!(after <= e_max_m, "{path} at e_max {e_max_m} m: {after} m after completion");
+        assert!(error.len() - done > 1000, "{path}: flown on after completion");
+    }
 }

@@ -5,7 +5,7 @@
 //! median T3/T1 is at most 0.75 and the median T3/T1b at most 0.85; a looser bound never
 //! makes SMRC more than 2 % slower. The limits are the targets of `mission::summary::targets`,
 //! fixed before the controller was tuned. Not met yet, and excepted by name: T3 <= 1.05 T1b
-//! on three cases (`KNOWN_SLOWER_THAN_T1B`). Needs dist/ (scripts/dist builds it); about
+//! on two cases (`KNOWN_SLOWER_THAN_T1B`). Needs dist/ (scripts/dist builds it); about
 //! a minute on 2 cores in release (`cargo test --release --test master_evaluation`).
 
 use mission::evaluation::{CaseResult, Settings, evaluate};
@@ -19,11 +19,11 @@ const EVALUATION_SEED: u64 = 20_261_222;
 /// Worker threads: the CI machine's two cores.
 const JOBS: usize = 2;
 /// The cases (scenario, e_max in m) where T3 <= 1.05 T1b is NOT met yet, stated in
-/// docs/smrc.md ("Evaluation: the generated family"): the dive at the three loosest bounds,
+/// docs/smrc.md ("Evaluation: the generated family"): the dive at the two loosest bounds,
 /// on a weak plant (11.9 N thrusters, top surge speed 0.93 m/s) where the fixed speed runs
-/// its reference at 0.90-0.99 m/s with the thrusters clipping for up to 10 s and SMRC keeps
+/// its reference at 0.95-0.99 m/s with the thrusters clipping for up to 10 s and SMRC keeps
 /// the demands within full thrust. Every other case is held to the target.
-const KNOWN_SLOWER_THAN_T1B: [(u64, f64); 3] = [(44, 0.25), (44, 0.3), (44, 0.4)];
+const KNOWN_SLOWER_THAN_T1B: [(u64, f64); 2] = [(44, 0.3), (44, 0.4)];
 
 fn line(c: &CaseResult) -> String {
     format!(
@@ -69,6 +69,15 @@ fn smrc_meets_the_targets_on_the_evaluation_family() {
         .map(line)
         .collect();
     assert!(too_slow.is_empty(), "T3 > {} T1b:\n{}", targets::T3_OVER_T1B, too_slow.join("\n"));
+    // The exceptions are the cases that miss the target now, no more: one that meets it
+    // leaves the list.
+    let listed_but_met: Vec<String> = cases
+        .iter()
+        .filter(|c| KNOWN_SLOWER_THAN_T1B.contains(&(c.scenario, c.e_max_m)))
+        .filter(|c| t3_over(c, Strategy::FixedSafe) <= targets::T3_OVER_T1B)
+        .map(line)
+        .collect();
+    assert!(listed_but_met.is_empty(), "listed as slower, now met:\n{}", listed_but_met.join("\n"));
 
     let polylines = cases.iter().filter(|c| c.shape == Shape::Polyline).count();
     assert!(polylines > 0, "the family has random polylines");

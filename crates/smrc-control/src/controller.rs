@@ -121,7 +121,13 @@ impl Controller {
         let (output, w) = self.compute(measured);
         let length = self.path.length_m();
         let limit = if self.params.smrc.enabled && self.params.preview.enabled() {
-            speed_limit_m_s(&self.path, self.state.lambda_m, self.preview_acceleration_m_s2)
+            let overshoot = self.params.preview.overshoot_m(self.params.smrc.e_max_m);
+            speed_limit_m_s(
+                &self.path,
+                self.state.lambda_m,
+                self.preview_acceleration_m_s2,
+                overshoot,
+            )
         } else {
             f64::INFINITY
         };
@@ -176,6 +182,7 @@ impl Controller {
                 &demand,
                 &per_speed,
                 smrc.thrust_margin,
+                lambda_dot,
             ),
         };
         let sigma = smrc.sigma(&inputs);

@@ -42,25 +42,37 @@ pub struct ConstraintInputs {
     pub thrust_speed_change_m_s: Option<f64>,
 }
 
-/// The largest change x of lambda_dot, m/s, with |u_i + b_i x| <= u_margin for every
-/// thruster, u_i the demands and b_i = du_i / d lambda_dot (the PD's velocity and yaw-rate
-/// feed-forward, the demand being affine in lambda_dot); None when no x does, or when only
-/// a faster reference would (braking is what the conditioning can do); infinite when no
-/// demand depends on lambda_dot and all are within the margin.
-pub fn thrust_speed_change_m_s(demand: &[f64], per_speed: &[f64], margin: f64) -> Option<f64> {
-    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+/// The largest change x of lambda_dot, m/s, that holds every thruster's demand within what
+/// the reference's speed can do for it: |u_i + b_i x| <= max(u_margin, m_i), u_i the demands,
+/// b_i = du_i / d lambda_dot (the PD's velocity and yaw-rate feed-forward, the demand being
+/// affine in lambda_dot), x >= -lambda_dot (the reference does not go backwards), and m_i the
+/// least |u_i + b_i x| over those x. A demand that no speed brings within u_margin (one that
+/// the speed does not move, b_i = 0, as a vertical thruster under a level reference; one
+/// that even a stop leaves beyond it) is held at the least it can reach instead: braking
+/// that does not relieve a thruster is not asked for it. Infinite when no demand depends on
+/// lambda_dot; None when the thrusters' bounds conflict (no x holds all of them).
+pub fn thrust_speed_change_m_s(
+    demand: &[f64],
+    per_speed: &[f64],
+    margin: f64,
+    lambda_dot_m_s: f64,
+) -> Option<f64> {
+    let slowest = -lambda_dot_m_s;
+    let (mut lo, mut hi) = (slowest, f64::INFINITY);
     for (&u, &b) in demand.iter().zip(per_speed) {
         if b == 0.0 {
-            if u.abs() > margin {
-                return None;
-            }
+            continue;
+        }
+        // |u + b x| is smallest at x = -u / b or, when that is below the stop, at the stop.
+        if -u / b < slowest && (u + b * slowest).abs() > margin {
+            hi = hi.min(slowest);
             continue;
         }
         let (a, c) = ((-margin - u) / b, (margin - u) / b);
         lo = lo.max(a.min(c));
         hi = hi.min(a.max(c));
     }
-    (lo <= hi && lo <= 0.0).then_some(hi)
+    (lo <= hi).then_some(hi)
 }
 
 /// The path parameter and its speed: the conditioning loop's state.
@@ -124,10 +136,11 @@ impl SmrcParams {
     /// sample needs). sigma_e depends on lambda_dot through the lead term,
     /// d sigma_e / d lambda_dot = -k_sigma c, so sigma_e = 0 at lambda_dot_k + sigma_e /
     /// (k_sigma c); the demands through the PD's velocity feed-forward, u_i + b_i dlambda_dot
-    /// ([`thrust_speed_change_m_s`]). lambda_dot* is the smaller. Where a constraint's direct part
-    /// can not be used (c <= 0 or k_sigma = 0: the vehicle ahead of, or beside, its
-    /// reference; no speed change brings every demand within u_margin), that constraint
-    /// switches plainly: -W while it is violated. Always 0 with SMRC off.
+    /// ([`thrust_speed_change_m_s`]: a demand that no speed brings within u_margin is held
+    /// at the least it can reach). lambda_dot* is the smaller. Where a constraint's direct
+    /// part can not be used (c <= 0 or k_sigma = 0: the vehicle ahead of, or beside, its
+    /// reference; thrusters whose bounds no one speed meets), that constraint switches
+    /// plainly: -W while it is violated. Always 0 with SMRC off.
     pub fn conditioning(
         &self,
         inputs: &ConstraintInputs,
@@ -302,7 +315,7 @@ mod tests {
     }
 
     #[test]
-    fn saturation_and_a_vehicle_ahead_get_the_plain_switching() {
+    fn conflicting_thrust_bounds_and_a_vehicle_ahead_get_the_plain_switching() {
         let mut p = params();
         let inputs = ConstraintInputs {
             error_norm_m: 0.2,
@@ -313,7 +326,8 @@ mod tests {
         };
         // c < 0: sigma_e = -0.05 < 0 gives -W.
         assert_eq!(p.conditioning(&inputs, 0.8, 0.1), -2.0);
-        // The thrust margin violated with the error well inside: -W.
+        // The thrust margin violated, the thrusters' bounds in conflict, the error well
+        // inside: -W.
         p.thrust_margin_enabled = true;
         let saturated = ConstraintInputs {
             error_norm_m: 0.0,
@@ -329,16 +343,26 @@ mod tests {
 
     #[test]
     fn the_thrust_speed_change_keeps_every_demand_within_the_margin() {
-        // u = [0.5, 1.2, -0.9], b = [1, 2, -1] per m/s, margin 1: thruster 2 needs
-        // x <= (1 - 1.2) / 2 = -0.1 (and >= -1.1), thruster 1 x in [-1.5, 0.5], thruster 3
+        // u = [0.5, 1.2, -0.9], b = [1, 2, -1] per m/s, margin 1, lambda_dot 0.8 (x >= -0.8):
+        // thruster 2 needs x in [-1.1, -0.1], thruster 1 x in [-1.5, 0.5], thruster 3
         // |-0.9 - x| <= 1: x in [-1.9, 0.1]. The largest: -0.1.
-        let x = thrust_speed_change_m_s(&[0.5, 1.2, -0.9], &[1.0, 2.0, -1.0], 1.0).unwrap();
+        let x = thrust_speed_change_m_s(&[0.5, 1.2, -0.9], &[1.0, 2.0, -1.0], 1.0, 0.8).unwrap();
         assert!((x + 0.1).abs() < 1e-12);
-        // A demand beyond the margin that the speed does not move: no change helps.
-        assert_eq!(thrust_speed_change_m_s(&[1.2, 0.0], &[0.0, 1.0], 1.0), None);
-        // Only a faster reference would help: None (braking is the conditioning's action).
-        assert_eq!(thrust_speed_change_m_s(&[-1.2], &[1.0], 1.0), None);
-        assert_eq!(thrust_speed_change_m_s(&[0.3], &[0.0], 1.0), Some(f64::INFINITY));
+        // Nothing depends on the speed, all within the margin: any change.
+        assert_eq!(thrust_speed_change_m_s(&[0.3], &[0.0], 1.0, 0.8), Some(f64::INFINITY));
+    }
+
+    #[test]
+    fn a_demand_the_speed_can_not_relieve_asks_for_no_braking() {
+        // Thruster 1 beyond the margin and not moved by the speed (a vertical thruster under
+        // a level reference): only thruster 2 counts, |0 + x| <= 1.
+        assert_eq!(thrust_speed_change_m_s(&[1.2, 0.0], &[0.0, 1.0], 1.0, 0.8), Some(1.0));
+        // Only a faster reference brings -1.2 + x within 1 (x in [0.2, 2.2]): no braking.
+        assert_eq!(thrust_speed_change_m_s(&[-1.2], &[1.0], 1.0, 0.8), Some(2.2));
+        // 1.5 + 0.5 x: even a stop (x = -0.8) leaves 1.1, the least it can reach: the stop.
+        assert_eq!(thrust_speed_change_m_s(&[1.5], &[0.5], 1.0, 0.8), Some(-0.8));
+        // Thruster 1 needs x <= -0.2, thruster 2 x >= 0.2: the bounds conflict.
+        assert_eq!(thrust_speed_change_m_s(&[1.2, -1.2], &[1.0, 1.0], 1.0, 2.0), None);
     }
 
     #[test]

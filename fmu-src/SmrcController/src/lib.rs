@@ -42,7 +42,7 @@ const REAL_PARAMETERS: [(u32, &str, &str, &str, Field<f64>); 16] = [
     (212, "kp_yaw", "N.m/rad", "PD heading gain", |p| &mut p.gains.kp_yaw_n_m_per_rad),
     (213, "kd_yaw", "N.m.s/rad", "PD heading-rate gain", |p| &mut p.gains.kd_yaw_n_m_s_per_rad),
     (215, "thrust_margin", "1", "u_margin: sigma_u = u_margin - max_i |u_i| (used when thrust_margin_enabled)", |p| &mut p.smrc.thrust_margin),
-    (217, "preview_error_fraction", "1", "k_e: the curvature preview's share of e_max for the PD's acceleration lag (0: off)", |p| &mut p.preview.error_fraction),
+    (217, "preview_error_fraction", "1", "k_e: the curvature preview's share of e_max for the PD's acceleration lag; the rest, (1 - k_e) e_max, is the overshoot allowed past the path's end (0: off)", |p| &mut p.preview.error_fraction),
     (218, "preview_thrust_fraction", "1", "k_u: the share of the layout's horizontal force at full thrust the curvature preview plans its braking with (> 0)", |p| &mut p.preview.thrust_fraction),
     (216, "dead_zone_compensation", "1", "Width of the plant dead zone the allocation compensates (0: off)", |p| &mut p.dead_zone_compensation),
 ];

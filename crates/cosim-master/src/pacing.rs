@@ -194,8 +194,12 @@ impl PacingReport {
     }
 }
 
-fn micros(duration: Duration) -> f64 {
-    duration.as_secs_f64() * 1e6
+/// A duration in µs: the one conversion that the printed report and the timing files
+/// (`cosim run --realtime`) share, so that the text shows the files' values to its two
+/// decimals. (`as_secs_f64() * 1e6` can differ from it in the last bit, which is enough to
+/// round 1.255 µs the other way.)
+pub fn micros(duration: Duration) -> f64 {
+    duration.as_nanos() as f64 / 1e3
 }
 
 impl std::fmt::Display for PacingReport {

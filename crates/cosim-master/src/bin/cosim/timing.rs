@@ -10,6 +10,7 @@ use std::time::{Duration, Instant};
 use cosim_master::cosim::FLUSH_INTERVAL;
 use cosim_master::host::{HostRequest, HostState, Refusal};
 use cosim_master::pacing::histogram::RELATIVE_PRECISION;
+use cosim_master::pacing::micros;
 use cosim_master::{PacingReport, Percentiles, StepTiming};
 use serde::Serialize;
 
@@ -114,10 +115,6 @@ impl TimingCsv {
     }
 }
 
-fn us(duration: Duration) -> f64 {
-    duration.as_nanos() as f64 / 1e3
-}
-
 /// Percentiles in µs.
 #[derive(Serialize)]
 struct PercentilesUs {
@@ -129,7 +126,12 @@ struct PercentilesUs {
 
 impl From<&Percentiles> for PercentilesUs {
     fn from(p: &Percentiles) -> Self {
-        PercentilesUs { p50: us(p.p50), p99: us(p.p99), max: us(p.max), mean: us(p.mean) }
+        PercentilesUs {
+            p50: micros(p.p50),
+            p99: micros(p.p99),
+            max: micros(p.max),
+            mean: micros(p.mean),
+        }
     }
 }
 
@@ -185,7 +187,9 @@ pub fn write_json(path: &Path, report: &PacingReport, facts: &RunFacts<'_>) -> i
         steps: report.steps,
         wall_time_s: report.wall_time.as_secs_f64(),
         overruns: report.overruns,
-        worst_overrun: report.worst.map(|w| WorstOverrun { step: w.step, late_us: us(w.lateness) }),
+        worst_overrun: report
+            .worst
+            .map(|w| WorstOverrun { step: w.step, late_us: micros(w.lateness) }),
         lateness_us: (&report.lateness).into(),
         busy_us: (&report.busy).into(),
         percentile_relative_precision: RELATIVE_PRECISION,

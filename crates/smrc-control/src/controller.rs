@@ -62,6 +62,8 @@ pub struct Controller {
     complete: bool,
     /// The curvature preview's acceleration a, m/s^2 (`crate::preview`).
     preview_acceleration_m_s2: f64,
+    /// The curvature preview's overshoot past the path's end delta, m (`crate::preview`).
+    preview_overshoot_m: f64,
 }
 
 impl Controller {
@@ -80,6 +82,7 @@ impl Controller {
             params.smrc.e_max_m,
             horizontal_force_n,
         );
+        let preview_overshoot_m = params.preview.overshoot_m(params.smrc.e_max_m);
         Ok(Controller {
             params,
             path,
@@ -87,6 +90,7 @@ impl Controller {
             state: SmrcState::default(),
             complete: false,
             preview_acceleration_m_s2,
+            preview_overshoot_m,
         })
     }
 
@@ -121,12 +125,11 @@ impl Controller {
         let (output, w) = self.compute(measured);
         let length = self.path.length_m();
         let limit = if self.params.smrc.enabled && self.params.preview.enabled() {
-            let overshoot = self.params.preview.overshoot_m(self.params.smrc.e_max_m);
             speed_limit_m_s(
                 &self.path,
                 self.state.lambda_m,
                 self.preview_acceleration_m_s2,
-                overshoot,
+                self.preview_overshoot_m,
             )
         } else {
             f64::INFINITY

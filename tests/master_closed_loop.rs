@@ -227,35 +227,16 @@ fn the_preview_takes_the_dive_turns_at_the_speed_its_thrust_share_plans_for() {
 #[test]
 fn past_the_end_the_vehicle_stops_within_the_bound() {
     // The preview lets the reference reach the end at v_end (above), so the vehicle runs on
-    // past it as it stops. Flown beyond completion (no stop condition), for 20 s after the
-    // reference's time: the error after completion stays within e_max, on the dive and the
-    // benchmark, at the tightest and loosest bounds of the evaluation family.
+    // past it as it stops. Flown beyond completion (no stop condition) to the flight's time
+    // limit, twice the reference's time plus 30 s: the error after completion stays within
+    // e_max, on the dive and the benchmark, at the tightest and loosest bounds of the
+    // evaluation family.
     for (path, e_max_m) in [("dive", 0.1), ("dive", 0.4), ("benchmark", 0.1), ("benchmark", 0.4)] {
         let fmus = Fmus::load(&mission::flight::dist_dir()).unwrap_or_else(|e| panic!("{e}"));
-        let names = [controller::PATH_COMPLETE, controller::TRACKING_ERROR];
-        let mut sim = cosim_master::CoSimulation::new();
-        sim.add(CONTROLLER, fmus.controller.clone())
-            .unwrap()
-            .add(PLANT, fmus.plant.clone())
-            .unwrap()
-            .connect_by_name()
-            .record(cosim_master::Recording::Selected(
-                names.iter().map(|name| controller_path(name)).collect(),
-            ));
-        let mut session = sim.session().unwrap();
         let mission = Mission::new(path, e_max_m, TIME_LIMIT).unwrap();
-        let mut set = |instance: &str, name: &str, value: cosim_master::Value| {
-            let variable = session.variable(&VariablePath::new(instance, name)).unwrap();
-            session.set(variable, value).unwrap();
-        };
-        set(CONTROLLER, controller::PATH, path.into());
-        set(CONTROLLER, controller::E_MAX, e_max_m.into());
-        set(CONTROLLER, controller::SMRC_ENABLED, true.into());
-        for (name, value) in mission::flight::PLANT_START_POSE.iter().zip(mission.start.values()) {
-            set(PLANT, name, value.into());
-        }
-        session.set_stop_time(mission.length_m / DEFAULT_SPEED_NOMINAL_M_S * 2.0 + 20.0);
-        let result = session.run().unwrap();
+        let options = LoopOptions { stop_at_completion: false, ..LoopOptions::default() };
+        let mut flights = MissionLoop::new(&fmus, mission, &options).unwrap();
+        let (_, result) = flights.fly_recorded(Strategy::Smrc, DEFAULT_SPEED_NOMINAL_M_S).unwrap();
         let complete = column(&result, CONTROLLER, controller::PATH_COMPLETE);
         let error = column(&result, CONTROLLER, controller::TRACKING_ERROR);
         let done = complete.iter().position(|c| *c != 0.0).expect("the path completes");

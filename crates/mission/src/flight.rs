@@ -204,6 +204,10 @@ pub struct LoopOptions {
     /// are appended when missing.
     pub record: Vec<VariablePath>,
     pub log: LogOptions,
+    /// A flight ends at the controller's `path_complete` (true), or flies on to its stop
+    /// time (false: to see what the vehicle does after completion; the metrics still end
+    /// at completion).
+    pub stop_at_completion: bool,
 }
 
 impl Default for LoopOptions {
@@ -213,6 +217,7 @@ impl Default for LoopOptions {
             step_s: None,
             record: Vec::new(),
             log: LogOptions { echo_from: Some(LogStatus::Error), debug_logging: false },
+            stop_at_completion: true,
         }
     }
 }
@@ -313,9 +318,11 @@ impl MissionLoop {
         sim.add(CONTROLLER, fmus.controller.clone())?
             .add(PLANT, fmus.plant.clone())?
             .connect_by_name()
-            .until(StopCondition(at(CONTROLLER, controller::PATH_COMPLETE)))
             .record(Recording::Selected(record))
             .log_options(options.log);
+        if options.stop_at_completion {
+            sim.until(StopCondition(at(CONTROLLER, controller::PATH_COMPLETE)));
+        }
         if let Some(step) = options.step_s {
             sim.step_size(step);
         }

@@ -67,6 +67,7 @@ pub enum StateError {
 }
 
 /// An FMU state (what an `fmi2FMUstate` points to).
+#[derive(Clone)]
 pub struct SavedState<M> {
     pub model: M,
     pub layer: LayerState,

@@ -405,7 +405,7 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, fmu_state: fmi2FMUsta
                     inst.refuse(&message)
                 }
                 Ok(saved) => {
-                    let state = SavedState { model: saved.model.clone(), layer: saved.layer };
+                    let state = saved.clone();
                     inst.restore(state);
                     inst.log.info_with(LOG_EVENTS, || {
                         format!(
@@ -536,18 +536,15 @@ pub unsafe fn de_serialize_fmu_state<M: FmuModel>(
                 Ok(slot) => slot,
                 Err(e) => return bad_pointer(inst, function, "FMUstate", 1, e),
             };
-            let (layer, model) = match fmu_state::deserialize::<M>(bytes, &inst.table.guid) {
-                Ok(SavedState { layer, model }) => (layer, model),
+            let state = match fmu_state::deserialize::<M>(bytes, &inst.table.guid) {
+                Ok(state) => state,
                 Err(message) => return inst.refuse(&format!("fmi2DeSerializeFMUstate: {message}")),
             };
             if slot.is_null() {
-                *slot = inst.saved_states.add(SavedState { model, layer });
+                *slot = inst.saved_states.add(state);
             } else {
                 match saved_state(&mut inst.saved_states, *slot) {
-                    Ok(saved) => {
-                        saved.model = model;
-                        saved.layer = layer;
-                    }
+                    Ok(saved) => *saved = state,
                     Err(message) => {
                         return inst.refuse(&format!("fmi2DeSerializeFMUstate: {message}"));
                     }

@@ -50,6 +50,8 @@ pub fn wrong_models() -> Vec<WrongModel> {
     let currents =
         [("north", 1.0, 0.0), ("east", 0.0, 1.0), ("south", -1.0, 0.0), ("west", 0.0, -1.0)];
     let current = |north: f64, east: f64| [CURRENT_M_S * north, CURRENT_M_S * east, 0.0];
+    // The current against the first leg (which heads north).
+    let (against, against_north, against_east) = currents[2];
     let mut models = vec![
         model("nominal".to_string(), PlantDraw::nominal()),
         model(format!("damping x{damping_low}"), plant(|p| p.damping_scale = damping_low)),
@@ -67,13 +69,13 @@ pub fn wrong_models() -> Vec<WrongModel> {
     models.push(model(
         format!(
             "all: damping x{damping_high}, added mass x{mass_high}, thrust x{thrust_factor}, \
-             current to south"
+             current to {against}"
         ),
         PlantDraw {
             added_mass_scale: mass_high,
             damping_scale: damping_high,
             thrust_max_n: thrust,
-            current_ned_m_s: current(-1.0, 0.0),
+            current_ned_m_s: current(against_north, against_east),
         },
     ));
     models

@@ -272,17 +272,27 @@ impl Vehicle {
         };
         let inputs =
             PlantInputs { target_thrust_n: self.target_thrust_n(), current_ned: self.current_ned };
-        let mut x = self.state;
-        if self.params().thruster_time_constant_s <= 0.0 {
-            x.thrust_n = inputs.target_thrust_n;
-        }
+        // Without lag the thrust is the target from the start of the step.
+        let unlagged = if self.params().thruster_time_constant_s <= 0.0 {
+            Some(State { thrust_n: inputs.target_thrust_n, ..self.state })
+        } else {
+            None
+        };
+        let start = unlagged.as_ref().unwrap_or(&self.state);
         let f = |s: &State| self.plant.derivative(s, &inputs);
-        for _ in 0..split.whole {
-            x = rk4_step(f, &x, internal_step_s);
-        }
-        if split.remainder_s > 0.0 {
-            x = rk4_step(f, &x, split.remainder_s);
-        }
+        let x = if split.whole == 1 && split.remainder_s == 0.0 {
+            // One internal step (the FMU's default step): straight from the state, no copies.
+            rk4_step(f, start, internal_step_s)
+        } else {
+            let mut x = *start;
+            for _ in 0..split.whole {
+                x = rk4_step(f, &x, internal_step_s);
+            }
+            if split.remainder_s > 0.0 {
+                x = rk4_step(f, &x, split.remainder_s);
+            }
+            x
+        };
         if !x.is_finite() {
             return Err(StepError::NonFiniteState { step_s });
         }

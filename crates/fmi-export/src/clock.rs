@@ -57,16 +57,19 @@ impl Clock {
     }
 
     /// The current time, s.
+    #[inline]
     pub fn time(&self) -> f64 {
         self.sum + self.compensation
     }
 
     /// Steps taken since initialization (the index of the next step).
+    #[inline]
     pub fn steps(&self) -> u64 {
         self.steps
     }
 
     /// Moves the time on by one step of `step_size` s.
+    #[inline]
     pub fn advance(&mut self, step_size: f64) {
         let sum = self.sum + step_size;
         // Neumaier: whichever operand is smaller lost its low-order bits.
@@ -80,6 +83,7 @@ impl Clock {
     }
 
     /// How far the importer's time `other` may be from this one for a step of `step_size`.
+    #[inline]
     pub fn tolerance(&self, other: f64, step_size: f64) -> f64 {
         let scale = ulp(self.time().abs().max(other.abs()));
         let allowed = REL_STEP * step_size + (ULPS + self.steps as f64 / 2.0) * scale;
@@ -87,6 +91,7 @@ impl Clock {
     }
 
     /// Whether the importer's time `other` is this time, within [`Clock::tolerance`].
+    #[inline]
     pub fn matches(&self, other: f64, step_size: f64) -> bool {
         // The tolerance is not negative: the same time matches without it.
         let difference = (other - self.time()).abs();

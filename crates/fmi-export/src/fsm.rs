@@ -372,7 +372,9 @@ const fn column(state: State) -> usize {
     }
 }
 
-/// Whether `function` may be called on an instance in `state` (spec 4.2.4).
+/// Whether `function` may be called on an instance in `state` (spec 4.2.4). Inlined: with
+/// the function known at the call site the row is a constant and the check one lookup.
+#[inline]
 pub const fn allowed(function: Function, state: State) -> bool {
     row(function)[column(state)]
 }
@@ -382,8 +384,18 @@ pub fn allowed_states(function: Function) -> impl Iterator<Item = State> {
     State::ALL.into_iter().filter(move |&state| allowed(function, state))
 }
 
+/// Whether `function` belongs to `interface` (or to both). Inlined, as [`allowed`].
+#[inline]
+pub fn belongs(function: Function, interface: Interface) -> bool {
+    match function.interface() {
+        Some(own) => own == interface,
+        None => true,
+    }
+}
+
 /// Why `function` can not be called on an instance of `interface` at all, or `None` when it
 /// belongs to that interface (or to both).
+#[cold]
 pub fn interface_refusal(function: Function, interface: Interface) -> Option<String> {
     let own = function.interface().filter(|&own| own != interface)?;
     let kind = match own {

@@ -233,6 +233,7 @@ impl Logger {
     }
 
     /// An fmi2OK message whose text is made only when it will be delivered.
+    #[inline]
     pub fn info_with(&self, category: &str, message: impl FnOnce() -> String) {
         if self.wants(category) {
             self.deliver(fmi2OK, category, &message());

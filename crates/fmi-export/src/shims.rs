@@ -50,6 +50,7 @@ fn panic_message(payload: &(dyn Any + Send)) -> &str {
 ///
 /// # Safety
 /// See the module documentation.
+#[inline]
 pub unsafe fn call<M: FmuModel>(
     c: fmi2Component,
     function: Function,
@@ -61,28 +62,42 @@ pub unsafe fn call<M: FmuModel>(
     // SAFETY: a non-NULL `c` is an instance of `M` from `instantiate` (caller's promise),
     // used by one thread at a time.
     let inst = unsafe { &mut *c.cast::<Instance<M>>() };
-    if let Some(message) = fsm::interface_refusal(function, inst.interface) {
-        inst.log.error(&message);
-        return fmi2Error;
-    }
     let state = inst.layer.state;
-    if !fsm::allowed(function, state) {
-        inst.log.error(&fsm::wrong_state_message(function, state));
-        return fmi2Error;
+    if !(fsm::belongs(function, inst.interface) && fsm::allowed(function, state)) {
+        return refuse_call(inst, function);
     }
     match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
         Ok(status) => status,
-        Err(payload) => {
-            inst.layer.state = State::Fatal;
-            inst.log.fatal(&format!(
-                "{}: the model panicked: {} (the instance is now unusable; other instances are \
-                 not affected)",
-                function.name(),
-                panic_message(payload.as_ref())
-            ));
-            fmi2Fatal
-        }
+        Err(payload) => panicked(inst, function, payload.as_ref()),
     }
+}
+
+/// After a panic in `function`: the fatal state, the message to the logger, fmi2Fatal.
+#[cold]
+#[inline(never)]
+fn panicked<M: FmuModel>(
+    inst: &mut Instance<M>,
+    function: Function,
+    payload: &(dyn Any + Send),
+) -> fmi2Status {
+    inst.layer.state = State::Fatal;
+    inst.log.fatal(&format!(
+        "{}: the model panicked: {} (the instance is now unusable; other instances are not \
+         affected)",
+        function.name(),
+        panic_message(payload)
+    ));
+    fmi2Fatal
+}
+
+/// The refusal of a call of another interface or in a wrong state, with its message.
+#[cold]
+#[inline(never)]
+fn refuse_call<M: FmuModel>(inst: &Instance<M>, function: Function) -> fmi2Status {
+    let message = fsm::interface_refusal(function, inst.interface)
+        .unwrap_or_else(|| fsm::wrong_state_message(function, inst.layer.state));
+    inst.log.error(&message);
+    fmi2Error
 }
 
 /// The message for a bad pointer argument, as fmi2Error.

@@ -60,6 +60,11 @@
     <Category name="logCalls" description="Every FMI call with its arguments"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="60.0" stepSize="0.1"/>
+  <VendorAnnotations>
+    <Tool name="cosim-master">
+      <Sampling periodVariable="sample_period"/>
+    </Tool>
+  </VendorAnnotations>
   <ModelVariables>
     <ScalarVariable name="x" valueReference="0" description="North position in NED (eta_1)" causality="input" variability="continuous">
       <Real declaredType="Length" start="0.0"/>

@@ -5,8 +5,8 @@
 //! Fields named `@x` are attributes, the others child elements, in the order the schema's
 //! `xs:sequence` requires. Optional attributes are `Option`s (left out when `None`);
 //! attributes with a default in the schema read as that default when missing. Elements and
-//! attributes this crate does not model (vendor annotations, source files) are skipped when
-//! reading. Real numbers are written as their shortest round-trip text.
+//! attributes this crate does not model (source files, the content of other tools' vendor
+//! annotations) are skipped when reading. Real numbers are written as their shortest round-trip text.
 
 use serde::{Deserialize, Serialize};
 
@@ -109,6 +109,8 @@ pub struct ModelDescription {
     pub log_categories: Option<LogCategories>,
     #[serde(rename = "DefaultExperiment")]
     pub default_experiment: Option<DefaultExperiment>,
+    #[serde(rename = "VendorAnnotations")]
+    pub vendor_annotations: Option<VendorAnnotations>,
     #[serde(rename = "ModelVariables", default)]
     pub model_variables: ModelVariables,
     #[serde(rename = "ModelStructure", default)]
@@ -318,6 +320,49 @@ pub struct DefaultExperiment {
     pub tolerance: Option<f64>,
     #[serde(rename = "@stepSize", default, with = "xs::double::option")]
     pub step_size: Option<f64>,
+}
+
+/// `<VendorAnnotations>` (spec 2.2.6): data of particular tools, one `<Tool>` each.
+#[serde_with::skip_serializing_none]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct VendorAnnotations {
+    #[serde(rename = "Tool", default)]
+    pub tools: Vec<Tool>,
+}
+
+/// The name of the `<Tool>` whose annotations this workspace's master reads
+/// ([`Tool::sampling`]).
+pub const MASTER_TOOL: &str = "cosim-master";
+
+/// `<Tool name=...>` of [`VendorAnnotations`]. Of its content only what this workspace's
+/// master reads ([`MASTER_TOOL`]) is modelled; other tools' elements are skipped.
+#[serde_with::skip_serializing_none]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Tool {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "Sampling")]
+    pub sampling: Option<Sampling>,
+}
+
+/// `<Sampling periodVariable=...>`: the FMU is sampled. It reads its inputs and changes its
+/// outputs only at t_start + k T (k = 0, 1, ...), T the value of the named Real parameter
+/// (s), so that one step from a sample instant to the next computes what any steps in
+/// between would. A master may then step it every T (docs/master.md, "Member steps").
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Sampling {
+    #[serde(rename = "@periodVariable")]
+    pub period_variable: String,
+}
+
+impl ModelDescription {
+    /// The name of the Real parameter that holds the sample period of an FMU that declares
+    /// itself sampled ([`Sampling`], in the [`MASTER_TOOL`]'s annotation).
+    pub fn sampling_period_variable(&self) -> Option<&str> {
+        let tools = &self.vendor_annotations.as_ref()?.tools;
+        let tool = tools.iter().find(|t| t.name == MASTER_TOOL)?;
+        Some(tool.sampling.as_ref()?.period_variable.as_str())
+    }
 }
 
 /// `<ModelVariables>` (spec 2.2.7): a variable's 1-based position is its index.

@@ -33,7 +33,24 @@ pub fn validate(info: &ModelInfo, variables: &[Variable]) -> Result<(), ExportEr
         }
         validate_variable(variable)?;
     }
+    validate_sampling(info, variables)?;
     validate_dependencies(variables)
+}
+
+/// A sampled model's period is a Real parameter of its own.
+fn validate_sampling(info: &ModelInfo, variables: &[Variable]) -> Result<(), ExportError> {
+    let Some(name) = &info.sample_period_parameter else { return Ok(()) };
+    let parameter = variables.iter().find(|v| v.name == name.as_ref());
+    match parameter {
+        Some(v)
+            if v.causality == Causality::Parameter && matches!(v.kind, VariableType::Real(_)) =>
+        {
+            Ok(())
+        }
+        _ => Err(ExportError::declaration(format!(
+            "the sample period parameter \"{name}\" is not a Real parameter of the model"
+        ))),
+    }
 }
 
 fn validate_info(info: &ModelInfo) -> Result<(), ExportError> {

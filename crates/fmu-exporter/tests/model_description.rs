@@ -380,3 +380,35 @@ fn a_declaration_the_layer_can_not_use_is_refused() {
         "{error}"
     );
 }
+
+#[test]
+fn a_sampled_model_names_its_period_in_the_masters_annotation() {
+    assert!(
+        at(&elements(&tank_xml()), &format!("{ROOT}/VendorAnnotations")).is_empty(),
+        "no annotation for a model that does not say it is sampled"
+    );
+    let mut info = common::info();
+    info.sample_period_parameter = Some("area".into());
+    let xml = model_description(&info, &common::variables()).unwrap();
+    let all = elements(&xml);
+    let tools = at(&all, &format!("{ROOT}/VendorAnnotations/Tool"));
+    assert_eq!(tools.len(), 1);
+    assert_eq!(tools[0].get("name"), Some(fmi2::MASTER_TOOL));
+    let sampling = at(&all, &format!("{ROOT}/VendorAnnotations/Tool/Sampling"));
+    assert_eq!(sampling.len(), 1);
+    assert_eq!(sampling[0].get("periodVariable"), Some("area"));
+    // The schema's sequence: DefaultExperiment, VendorAnnotations, ModelVariables.
+    let position = |path: &str| all.iter().position(|e| e.path == format!("{ROOT}/{path}"));
+    assert!(position("DefaultExperiment") < position("VendorAnnotations"));
+    assert!(position("VendorAnnotations") < position("ModelVariables"));
+    assert_eq!(fmi2::parse(&xml).unwrap().sampling_period_variable(), Some("area"));
+    // Not a Real parameter: an output, a name the model does not declare.
+    for name in ["level", "nothing"] {
+        info.sample_period_parameter = Some(name.into());
+        let error = build(&info, &common::variables()).unwrap_err();
+        assert!(
+            matches!(&error, ExportError::Declaration(m) if m.contains(&format!("\"{name}\""))),
+            "{error}"
+        );
+    }
+}

@@ -31,6 +31,12 @@ pub struct ModelInfo {
     /// The FMU's documentation (Markdown): equations, notes. The exporter appends the
     /// variable table.
     pub documentation: Text,
+    /// For a sampled model, the Real parameter that holds its sample period T, s: the model
+    /// reads its inputs and changes its outputs only at t_start + k T, so that one step from
+    /// a sample instant to the next computes what any steps in between would.
+    /// Written as the workspace master's vendor annotation (`fmi_schema::fmi2::Sampling`),
+    /// which lets that master step the FMU every T (docs/master.md, "Member steps").
+    pub sample_period_parameter: Option<Text>,
 }
 
 /// A file of the FMU's `resources/` folder: its path there (relative, `/`-separated) and
@@ -84,6 +90,7 @@ impl ModelInfo {
             needs_resources: false,
             resources: Vec::new(),
             documentation: "".into(),
+            sample_period_parameter: None,
         }
     }
 }
@@ -92,6 +99,13 @@ impl ModelInfo {
     /// With this documentation (Markdown: equations, notes).
     pub fn documented(mut self, documentation: &'static str) -> Self {
         self.documentation = documentation.into();
+        self
+    }
+
+    /// Sampled with the period the Real parameter `name` holds
+    /// ([`ModelInfo::sample_period_parameter`]).
+    pub fn sampled_by(mut self, name: &'static str) -> Self {
+        self.sample_period_parameter = Some(name.into());
         self
     }
 

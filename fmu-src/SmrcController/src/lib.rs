@@ -22,6 +22,11 @@ pub const MAX_SAMPLES_PER_STEP: u64 = 1_000_000;
 pub const SAMPLE_PATH_FILE: &str = "paths/benchmark.txt";
 
 /// Where a parameter lives in the controller's parameters, and an output in its outputs.
+/// T_s's parameter, which the modelDescription's vendor annotation names: the controller
+/// reads its inputs and changes its outputs only at its samples (docs/master.md, "Member
+/// steps").
+const SAMPLE_PERIOD_PARAMETER: &str = "sample_period";
+
 type Field<T> = fn(&mut ControllerParams) -> &mut T;
 type Output<T> = fn(&ControllerOutput) -> T;
 
@@ -34,7 +39,7 @@ const REAL_PARAMETERS: [(u32, &str, &str, &str, Field<f64>); 16] = [
     (204, "filter_bandwidth", "1/s", "gamma: bandwidth of the first-order filter on lambda_dot", |p| &mut p.smrc.filter_bandwidth_per_s),
     (205, "switch_amplitude", "m/s", "W: amplitude of the switching signal w", |p| &mut p.smrc.switch_amplitude_m_s),
     (206, "sigma_lead_time", "s", "k_sigma: lead time in sigma_e = e_max - ||e|| - k_sigma d||e||/dt", |p| &mut p.smrc.sigma_lead_time_s),
-    (207, "sample_period", "s", "T_s: the controller's sample period (the vehicle's 10 Hz loop)", |p| &mut p.sample_period_s),
+    (207, SAMPLE_PERIOD_PARAMETER, "s", "T_s: the controller's sample period (the vehicle's 10 Hz loop)", |p| &mut p.sample_period_s),
     (208, "kp_horizontal", "N/m", "PD position gain, surge and sway", |p| &mut p.gains.kp_horizontal_n_per_m),
     (209, "kd_horizontal", "N.s/m", "PD velocity gain, surge and sway", |p| &mut p.gains.kd_horizontal_n_s_per_m),
     (210, "kp_vertical", "N/m", "PD position gain, heave", |p| &mut p.gains.kp_vertical_n_per_m),
@@ -99,7 +104,8 @@ impl Interface for SmrcController {
     fn info() -> ModelInfo {
         let mut info = ModelInfo::from_package("SmrcController", fmu_model::package!())
             .documented(include_str!("../documentation.md"))
-            .experiment(60.0, smrc_control::params::DEFAULT_SAMPLE_PERIOD_S);
+            .experiment(60.0, smrc_control::params::DEFAULT_SAMPLE_PERIOD_S)
+            .sampled_by(SAMPLE_PERIOD_PARAMETER);
         let contents = named::as_file(&BENCHMARK).into_bytes();
         info.resources = vec![Resource { path: SAMPLE_PATH_FILE.into(), contents }];
         info
@@ -226,7 +232,7 @@ impl FmuModel for SmrcController {
             max_units: MAX_SAMPLES_PER_STEP,
             unit_s: self.params.sample_period_s,
             unit_name: "sample instants",
-            unit_parameter: "sample_period",
+            unit_parameter: SAMPLE_PERIOD_PARAMETER,
         })
     }
 

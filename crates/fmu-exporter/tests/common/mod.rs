@@ -42,6 +42,7 @@ pub fn info() -> ModelInfo {
         needs_resources: false,
         resources: Vec::new(),
         documentation: "The level obeys `A dh/dt = q`.".into(),
+        sample_period_parameter: None,
     }
 }
 

@@ -2,7 +2,10 @@
 //! CiscreaAuv) on the benchmark path with SMRC on, run by the Rust co-simulation master
 //! (`cosim_master::CoSimulation`, Gauss-Seidel, its default communication step: the smallest
 //! DefaultExperiment step, 0.01 s) for [`SIMULATED_S`] of simulated time (the path completes
-//! at about 39 s; the vehicle then holds the end point).
+//! at about 39 s; the vehicle then holds the end point). As in every run of the master, the
+//! controller, which declares itself sampled, is stepped at its sample period T_s
+//! (docs/master.md, "Member steps"): the same values to the bit as stepping it every 10 ms
+//! (`main` checks it), without the nine calls in ten that change nothing.
 //!
 //! - `mission_master`: simulated time / wall time, the real-time factor.
 //! - `mission_master_vs_native`: the same mission's wall time against the same controller
@@ -10,6 +13,9 @@
 //!   `ciscrea_physics::Vehicle`, no FMI; [`native_mission`], kept here as the baseline
 //!   only): the cost of the FMUs and the master.
 //!
+//! - `mission_master_vs_native_single_rate` (information, no target): the same with the
+//!   controller stepped every 10 ms too (`member_step` of 10 ms), as a master that does not
+//!   read the controller's sampling annotation does.
 //! - `mission_master_vs_native_at_ts` and `mission_master_vs_native_same_grid` (information,
 //!   no target): where `mission_master_vs_native` comes from. The first runs the master at the
 //!   controller's sample period T_s, so that it exchanges values as often as the native loop
@@ -47,7 +53,10 @@ const REAL_TIME_TARGET: f64 = 5000.0;
 /// vehicle stepped natively (issue 14: "within 1.5x of native, on the same run").
 const MASTER_VS_NATIVE_TARGET: f64 = 1.5;
 
-fn master_setup(step_s: Option<f64>) -> CoSimulation {
+/// The benchmark mission through the master at `step_s` (default: its default step), the
+/// controller stepped at every communication step if `every_step` (else at its samples, the
+/// master's default for a sampled FMU).
+fn master_setup(step_s: Option<f64>, every_step: bool) -> CoSimulation {
     let mut sim = CoSimulation::new();
     sim.add("controller", harness::load_fmu("SmrcController")).unwrap();
     sim.add("plant", harness::load_fmu("CiscreaAuv")).unwrap();
@@ -63,6 +72,10 @@ fn master_setup(step_s: Option<f64>) -> CoSimulation {
         .log_options(LogOptions { echo_from: Some(LogStatus::Error), debug_logging: false });
     if let Some(step_s) = step_s {
         sim.step_size(step_s);
+    }
+    if every_step {
+        let step_s = sim.effective_step();
+        sim.member_step("controller", step_s);
     }
     sim
 }
@@ -132,8 +145,15 @@ fn profile_native() {
 }
 
 fn main() {
-    let sim = master_setup(None);
-    let result = sim.run().expect("the mission runs");
+    let sim = master_setup(None, false);
+    let mut session = sim.session().expect("the FMUs instantiate");
+    let result = session.run().expect("the mission runs");
+    let per_sample = (ControllerParams::default().sample_period_s / sim.effective_step()).round();
+    assert_eq!(
+        session.member_every(),
+        [per_sample as u64, 1],
+        "the controller is stepped at its samples, the plant at every step"
+    );
     let last_time = result.row(result.rows() - 1)[0];
     assert!(
         (last_time - SIMULATED_S).abs() < 1e-6,
@@ -157,8 +177,10 @@ fn main() {
     Figure {
         key: "mission_master",
         subject: format!(
-            "benchmark mission, both FMUs, Rust master, step {} s, {SIMULATED_S} s simulated",
-            sim.effective_step()
+            "benchmark mission, both FMUs, Rust master, step {} s (the controller every {} s), \
+             {SIMULATED_S} s simulated",
+            sim.effective_step(),
+            ControllerParams::default().sample_period_s
         ),
         subject_value: wall_s * 1e3,
         subject_unit: "ms wall",
@@ -184,14 +206,43 @@ fn main() {
         target: Target::AtMost(MASTER_VS_NATIVE_TARGET),
     }
     .report();
+    single_rate(&result);
     decomposition(&sim, &result, master_vs_native);
+}
+
+/// `mission_master_vs_native_single_rate`: the mission with the controller stepped at every
+/// communication step, checked to compute the same maximum error to the bit first.
+fn single_rate(result: &SimulationResult) {
+    let single = master_setup(None, true);
+    let (every_step, at_ts) = (max_error(&single.run().unwrap()), max_error(result));
+    assert_eq!(
+        every_step.to_bits(),
+        at_ts.to_bits(),
+        "the controller stepped every {} s computes what it does stepped every T_s ({every_step} \
+         m against {at_ts} m)",
+        single.effective_step()
+    );
+    info_figure(
+        "mission_master_vs_native_single_rate",
+        format!(
+            "the mission through the FMUs and the master, the controller stepped every {} s too",
+            single.effective_step()
+        ),
+        "the native mission (as in mission_master_vs_native)".to_string(),
+        || {
+            black_box(single.run().unwrap());
+        },
+        || {
+            black_box(native_mission());
+        },
+    );
 }
 
 /// The two information figures of the module doc: the same computation on both sides of
 /// each, checked to the bit first.
 fn decomposition(sim: &CoSimulation, result: &SimulationResult, master_vs_native: f64) {
     let sample_period_s = ControllerParams::default().sample_period_s;
-    let at_ts = master_setup(Some(sample_period_s));
+    let at_ts = master_setup(Some(sample_period_s), false);
     let step_s = sim.effective_step();
     let (master_ts, native) = (max_error(&at_ts.run().unwrap()), native_mission());
     assert_eq!(

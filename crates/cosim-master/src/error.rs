@@ -249,6 +249,11 @@ pub enum CoSimError {
     DoubleSource(String),
     #[error("the communication step must be finite and > 0 s, got {0}")]
     BadStep(f64),
+    #[error(
+        "the step of {instance} ({step_s} s) must be a whole multiple of the communication \
+         step ({base_s} s)"
+    )]
+    BadMemberStep { instance: String, step_s: f64, base_s: f64 },
     #[error("the stop time {stop} s is not finite and after the start time {start} s")]
     BadStopTime { start: f64, stop: f64 },
     #[error(

@@ -19,6 +19,12 @@
 //!      So the command computed from the state at t_k acts on [t_k, t_k + h).
 //!    - Jacobi: every instance gets its inputs from the outputs at t_k, all step, then all
 //!      outputs are read.
+//!
+//!    A member given its own step n h ([`CoSimulation::member_step`]) takes part only at
+//!    every n-th communication point, with fmi2DoStep(t_k, n h), and holds its outputs in
+//!    between. An instance's outputs are read after its step when a recorded column or the
+//!    stop condition needs them, or when an instance fed by it gets its inputs before the
+//!    instance's next step (always for a member with its own step).
 //! 5. A row is recorded at t_start and after each macro step; the run stops at the first
 //!    communication point at or past the stop time, or where the stop condition (a Boolean
 //!    variable) is true after a step, or when an instance reports fmi2Terminated.
@@ -123,6 +129,8 @@ pub struct CoSimulation {
     start_time: f64,
     stop_time: Option<f64>,
     step_size: Option<f64>,
+    /// Members stepped every n-th communication step ([`CoSimulation::member_step`]).
+    member_steps: Vec<(String, f64)>,
     until: Option<StopCondition>,
     recording: Recording,
     log_options: LogOptions,
@@ -149,6 +157,7 @@ impl CoSimulation {
             start_time: 0.0,
             stop_time: None,
             step_size: None,
+            member_steps: Vec::new(),
             until: None,
             recording: Recording::AllOutputs,
             log_options: LogOptions::default(),
@@ -230,6 +239,22 @@ impl CoSimulation {
     /// members, else [`DEFAULT_STEP_S`].
     pub fn step_size(&mut self, step_s: f64) -> &mut Self {
         self.step_size = Some(step_s);
+        self
+    }
+
+    /// Steps member `name` by `step_s`, a whole multiple n of the communication step h,
+    /// instead of by h (a multi-rate loop, as libcosim's per-simulator step sizes): the
+    /// member gets its inputs and does fmi2DoStep(t_k, n h) at every n-th communication point
+    /// only (k = 0, n, 2n, ...; the last of its steps ends at the stop time), and the others
+    /// see its outputs of its last step in between. For a member that reads its inputs and
+    /// changes its outputs only at multiples of `step_s` (a sampled controller at its sample
+    /// period, as SmrcController at `sample_period`) every value of the run is the same to the
+    /// bit as when it steps every h, in both orders; for any other member it is not: its
+    /// inputs are seen every n h only (docs/master.md, "Member steps"). Checked when the
+    /// session is made ([`CoSimError::BadMemberStep`]).
+    pub fn member_step(&mut self, name: &str, step_s: f64) -> &mut Self {
+        self.member_steps.retain(|(n, _)| n != name);
+        self.member_steps.push((name.to_string(), step_s));
         self
     }
 

@@ -103,8 +103,25 @@ pub struct Session {
     instances: Vec<Instance>,
     /// Indices of members in step order.
     order: Vec<usize>,
-    /// What is read from each instance after each step.
+    /// What is read from each instance after its steps.
     observed: Vec<Values>,
+    /// Each member steps at every `every[m]`-th communication point in the current run: its
+    /// [`CoSimulation::member_step`], else its sample period if it declares one
+    /// ([`Session::sampled`]), else 1.
+    every: Vec<u64>,
+    /// The member steps given with [`CoSimulation::member_step`], as counts of steps.
+    given_every: Vec<Option<u64>>,
+    /// The value reference of the sample period parameter of each member that declares
+    /// itself sampled (`fmi2::Sampling`) and has no member step given.
+    sampled: Vec<Option<u32>>,
+    /// Each member's outputs are read after each of its steps: recorded, the stop condition,
+    /// or a member with its own step in the current run.
+    read_always: Vec<bool>,
+    /// `read_always` but for the members' own steps.
+    read_always_given: Vec<bool>,
+    /// The members each member feeds, and whether they get their inputs in the same macro
+    /// step after it (Gauss-Seidel, later in the step order) rather than in the next one.
+    consumers: Vec<Vec<(usize, bool)>>,
     /// The connected inputs of each instance, and where each gets its value.
     inputs: Vec<Values>,
     links: Vec<Vec<Link>>,
@@ -112,6 +129,13 @@ pub struct Session {
     copies: Vec<Copies>,
     /// The inputs each instance holds from the current run's steps ([`Sent`]).
     sent: Vec<Sent>,
+    /// The members whose outputs feed each member, each once.
+    sources: Vec<Vec<usize>>,
+    /// How many times each member's outputs were read in this run's steps.
+    reads: Vec<u64>,
+    /// The sum of `reads` over each member's sources when its inputs were last set in this
+    /// run (`None` before): equal to the sum now, no source has new values since.
+    fed_at: Vec<Option<u64>>,
     columns: Vec<Column>,
     column_names: Vec<String>,
     until: Option<Until>,
@@ -172,6 +196,32 @@ fn step_order(sim: &CoSimulation) -> Result<Vec<usize>, CoSimError> {
         return Err(CoSimError::BadOrder);
     }
     Ok(order)
+}
+
+/// The number of communication steps of each member's given step, n for a member step of
+/// n h ([`CoSimulation::member_step`]); `None` where none is given.
+fn member_every(sim: &CoSimulation, step_s: f64) -> Result<Vec<Option<u64>>, CoSimError> {
+    let mut every = vec![None; sim.members.len()];
+    for (name, member_s) in &sim.member_steps {
+        let member = sim
+            .members
+            .iter()
+            .position(|(n, _)| n == name)
+            .ok_or_else(|| CoSimError::UnknownInstance(name.clone()))?;
+        let n = (member_s / step_s).round();
+        let whole = member_s.is_finite()
+            && n >= 1.0
+            && ((member_s - n * step_s) / member_s).abs() <= STEP_COUNT_TOLERANCE;
+        if !whole || n > u32::MAX as f64 {
+            return Err(CoSimError::BadMemberStep {
+                instance: name.clone(),
+                step_s: *member_s,
+                base_s: step_s,
+            });
+        }
+        every[member] = Some(n as u64);
+    }
+    Ok(every)
 }
 
 impl Session {
@@ -288,6 +338,46 @@ impl Session {
             };
             assignments.push((variable, value));
         }
+        let given_every = member_every(sim, step_s)?;
+        let every: Vec<u64> = given_every.iter().map(|n| n.unwrap_or(1)).collect();
+        let sampled = sim
+            .members
+            .iter()
+            .zip(&given_every)
+            .map(|((_, fmu), given)| {
+                let name = fmu.description().xml().sampling_period_variable()?;
+                let variable = fmu.description().variable(name)?;
+                let real_parameter = variable.base_type == BaseType::Real
+                    && variable.causality() == Causality::Parameter;
+                (given.is_none() && real_parameter).then(|| variable.value_reference())
+            })
+            .collect();
+        let mut read_always_given = vec![false; count];
+        for column in &columns {
+            read_always_given[column.member] = true;
+        }
+        if let Some(until) = &until {
+            read_always_given[until.member] = true;
+        }
+        let read_always =
+            read_always_given.iter().zip(&every).map(|(&given, &n)| given || n > 1).collect();
+        let mut position = vec![0; count];
+        for (p, &member) in order.iter().enumerate() {
+            position[member] = p;
+        }
+        let mut consumers = vec![Vec::new(); count];
+        let mut sources = vec![Vec::new(); count];
+        for (to_member, links) in links.iter().enumerate() {
+            let from: &mut Vec<usize> = &mut sources[to_member];
+            from.extend(links.iter().map(|l| l.from_member));
+            from.sort_unstable();
+            from.dedup();
+            for &from_member in from.iter() {
+                let same_step =
+                    sim.order == Order::GaussSeidel && position[to_member] > position[from_member];
+                consumers[from_member].push((to_member, same_step));
+            }
+        }
         let copies = links
             .iter()
             .map(|links: &Vec<Link>| {
@@ -305,10 +395,19 @@ impl Session {
             instances,
             order,
             observed,
+            every,
+            given_every,
+            sampled,
+            read_always,
+            read_always_given,
+            consumers,
             inputs,
             links,
             copies,
             sent: vec![Sent::default(); count],
+            sources,
+            reads: vec![0; count],
+            fed_at: vec![None; count],
             row: vec![0.0; columns.len()],
             columns,
             column_names,
@@ -462,6 +561,7 @@ impl Session {
         }
         self.fresh = false;
         self.initialize(start, self.stop_s)?;
+        self.resolve_sampling(&plan)?;
         let mut keeping = Keeping { result: &mut result, observer };
         let mut summary = self.simulate(start, plan, pacer, &mut keeping)?;
         if let Some(result) = &mut result {
@@ -509,6 +609,26 @@ impl Session {
                 longer_s: last_start + h,
             });
         }
+        for (member, n) in self.given_every.iter().enumerate() {
+            let Some(n) = *n else { continue };
+            let (name, fmu) = &self.sim.members[member];
+            let whole = steps.is_multiple_of(n) && ((last_s - h) / h).abs() <= STEP_COUNT_TOLERANCE;
+            if n > 1
+                && !whole
+                && !fmu.description().co_simulation().can_handle_variable_communication_step_size
+            {
+                let member_s = n as f64 * h;
+                let last_start = start + (steps.div_ceil(n) - 1) as f64 * member_s;
+                return Err(CoSimError::FixedStepOnly {
+                    instance: name.clone(),
+                    step_s: member_s,
+                    start_s: start,
+                    stop_s: stop,
+                    shorter_s: last_start,
+                    longer_s: last_start + member_s,
+                });
+            }
+        }
         Ok(StepPlan { steps, step_s: h, last_s })
     }
 
@@ -541,6 +661,56 @@ impl Session {
         Ok(())
     }
 
+    /// The steps of this run's sampled members (`fmi2::Sampling`, no member step given):
+    /// their sample period T, read from the instance after initialization, if it is a whole
+    /// multiple n >= 2 of the communication step h (within [`STEP_COUNT_TOLERANCE`]) and the
+    /// FMU can take the plan's last step of n h or less; else every step, as any other member.
+    fn resolve_sampling(&mut self, plan: &StepPlan) -> Result<(), FmuError> {
+        for member in 0..self.instances.len() {
+            let Some(vr) = self.sampled[member] else { continue };
+            let mut period = [0.0];
+            self.instances[member].get_real(&[vr], &mut period)?;
+            let n = (period[0] / plan.step_s).round();
+            let whole = period[0].is_finite()
+                && n >= 2.0
+                && n <= f64::from(u32::MAX)
+                && ((period[0] - n * plan.step_s) / period[0]).abs() <= STEP_COUNT_TOLERANCE;
+            let fits = |n: u64| {
+                let full_last =
+                    ((plan.last_s - plan.step_s) / plan.step_s).abs() <= STEP_COUNT_TOLERANCE;
+                (plan.steps.is_multiple_of(n) && full_last)
+                    || self.sim.members[member]
+                        .1
+                        .description()
+                        .co_simulation()
+                        .can_handle_variable_communication_step_size
+            };
+            self.every[member] = if whole && fits(n as u64) { n as u64 } else { 1 };
+        }
+        for member in 0..self.instances.len() {
+            self.read_always[member] = self.read_always_given[member] || self.every[member] > 1;
+        }
+        Ok(())
+    }
+
+    /// The communication steps of each member's step in the last run (1: every step), in the
+    /// order members were added: its [`CoSimulation::member_step`], or its sample period if
+    /// it declares itself sampled (docs/master.md, "Member steps").
+    pub fn member_every(&self) -> &[u64] {
+        &self.every
+    }
+
+    /// The members stepped less often than every communication step in the last run: name
+    /// and step, s.
+    pub fn slower_members(&self) -> Vec<(&str, f64)> {
+        self.instances
+            .iter()
+            .zip(&self.every)
+            .filter(|(_, n)| **n > 1)
+            .map(|(instance, &n)| (instance.name(), n as f64 * self.step_s))
+            .collect()
+    }
+
     /// In initialization: sets the connected inputs of `member` whose source has left it
     /// (`exited`); the others keep their start values.
     fn set_initial_inputs(&mut self, member: usize, exited: &[bool]) -> Result<(), FmuError> {
@@ -568,13 +738,22 @@ impl Session {
         Ok(())
     }
 
-    /// Between steps: sets every connected input of `member` from its source's latest output.
+    /// Between steps: sets every connected input of `member` from its source's latest output
+    /// (the values that changed since the last fmi2Set*, [`Sent`]). Nothing to do when no
+    /// source's outputs were read since and the instance holds what it was sent (a source
+    /// that did not step, or whose outputs nobody needed).
     fn set_inputs(&mut self, member: usize) -> Result<(), FmuError> {
         if self.links[member].is_empty() {
             return Ok(());
         }
+        let reads: u64 = self.sources[member].iter().map(|&s| self.reads[s]).sum();
+        if self.fed_at[member] == Some(reads) && self.sent[member].known(&self.inputs[member]) {
+            return Ok(());
+        }
         self.copies[member].apply(&mut self.inputs[member], &self.observed);
-        self.inputs[member].set_changed(&mut self.instances[member], &mut self.sent[member])
+        self.inputs[member].set_changed(&mut self.instances[member], &mut self.sent[member])?;
+        self.fed_at[member] = Some(reads);
+        Ok(())
     }
 
     /// The values of the recorded columns, into the row buffer.
@@ -597,6 +776,7 @@ impl Session {
         for sent in &mut self.sent {
             sent.forget();
         }
+        self.fed_at.fill(None);
         self.fill_row();
         observer.row(&Row { time_s: start, step: None, values: &self.row });
         let mut summary = RunSummary {
@@ -626,7 +806,7 @@ impl Session {
                 (plan.step_s, start + (k + 1) as f64 * plan.step_s)
             };
             let terminated_by =
-                self.macro_step(time, size).map_err(|e| self.at_time(time, next, e))?;
+                self.macro_step(k, &plan, time, size).map_err(|e| self.at_time(time, next, e))?;
             self.fill_row();
             observer.row(&Row {
                 time_s: next,
@@ -678,38 +858,92 @@ impl Session {
         CoSimError::AtTime { time_s: time, next_s: next, fmu, source: Box::new(error) }
     }
 
-    /// One communication step of every instance from `time`; the first member (in step
-    /// order) that asked to terminate, if any.
-    fn macro_step(&mut self, time: f64, step: f64) -> Result<Option<usize>, CoSimError> {
+    /// Macro step `k` of `plan`, from `time`, of length `size`: every member due at it steps
+    /// ([`Session::due`]); the first member (in step order) that asked to terminate, if any.
+    fn macro_step(
+        &mut self,
+        k: u64,
+        plan: &StepPlan,
+        time: f64,
+        size: f64,
+    ) -> Result<Option<usize>, CoSimError> {
         let mut terminated_by = None;
         match self.sim.order {
             Order::GaussSeidel => {
                 for position in 0..self.order.len() {
                     let member = self.order[position];
+                    if !self.due(member, k) {
+                        continue;
+                    }
                     self.set_inputs(member)?;
+                    let step = self.member_size(member, k, plan, time, size);
                     if self.step_member(member, time, step)? {
                         terminated_by.get_or_insert(member);
                     }
-                    self.observed[member].get(&mut self.instances[member])?;
+                    self.read_outputs(member, k)?;
                 }
             }
             Order::Jacobi => {
                 for position in 0..self.order.len() {
-                    self.set_inputs(self.order[position])?;
+                    let member = self.order[position];
+                    if self.due(member, k) {
+                        self.set_inputs(member)?;
+                    }
                 }
                 for position in 0..self.order.len() {
                     let member = self.order[position];
+                    if !self.due(member, k) {
+                        continue;
+                    }
+                    let step = self.member_size(member, k, plan, time, size);
                     if self.step_member(member, time, step)? {
                         terminated_by.get_or_insert(member);
                     }
                 }
                 for position in 0..self.order.len() {
                     let member = self.order[position];
-                    self.observed[member].get(&mut self.instances[member])?;
+                    if self.due(member, k) {
+                        self.read_outputs(member, k)?;
+                    }
                 }
             }
         }
         Ok(terminated_by)
+    }
+
+    /// Whether `member` steps at macro step `k`: every step, or every n-th with its own step.
+    fn due(&self, member: usize, k: u64) -> bool {
+        let n = self.every[member];
+        n == 1 || k.is_multiple_of(n)
+    }
+
+    /// The step `member` makes at macro step `k` (where it is due): the macro step's `size`,
+    /// or n macro steps with its own step n h, the last of its steps ending at the stop time.
+    fn member_size(&self, member: usize, k: u64, plan: &StepPlan, time: f64, size: f64) -> f64 {
+        let n = self.every[member];
+        if n == 1 {
+            size
+        } else if k + n >= plan.steps {
+            self.stop_s - time
+        } else {
+            n as f64 * plan.step_s
+        }
+    }
+
+    /// Reads `member`'s outputs after its step at macro step `k` if anything uses them before
+    /// its next step: a recorded column or the stop condition ([`Session::read_always`]), or
+    /// an instance it feeds that gets its inputs before then. Unread outputs keep their
+    /// buffer's values, which nothing reads.
+    fn read_outputs(&mut self, member: usize, k: u64) -> Result<(), FmuError> {
+        let wanted = self.read_always[member]
+            || self.consumers[member].iter().any(|&(consumer, same_step)| {
+                self.due(consumer, if same_step { k } else { k + 1 })
+            });
+        if wanted {
+            self.observed[member].get(&mut self.instances[member])?;
+            self.reads[member] += 1;
+        }
+        Ok(())
     }
 
     /// One fmi2DoStep; true if the instance asked to terminate. A discarded step is an error.

@@ -160,6 +160,13 @@ impl Sent {
         self.integer.valid = false;
         self.boolean.valid = false;
     }
+
+    /// The instance is known to hold what it was last sent of every type `inputs` has.
+    pub fn known(&self, inputs: &Values) -> bool {
+        (inputs.real.is_empty() || self.real.valid)
+            && (inputs.integer.is_empty() || self.integer.valid)
+            && (inputs.boolean.is_empty() || self.boolean.valid)
+    }
 }
 
 impl Values {

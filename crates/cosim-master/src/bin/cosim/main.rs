@@ -106,6 +106,12 @@ struct RunArgs {
     /// The stop time, s. Help on the default is set in `main`.
     #[arg(long, value_name = "SECONDS")]
     stop: Option<f64>,
+    /// Steps this instance every SECONDS, a whole multiple of --step, instead of every step
+    /// (repeatable): for a sampled controller at its sample period, e.g.
+    /// controller=0.1; the run's values are then the same with fewer calls (docs/master.md,
+    /// "Member steps").
+    #[arg(long = "member-step", value_name = "INSTANCE=SECONDS", value_parser = member_step)]
+    member_steps: Vec<(String, f64)>,
     /// The most steps the run may take. Help on the default is set in `main`.
     #[arg(long, value_name = "N")]
     max_steps: Option<u64>,
@@ -194,6 +200,17 @@ fn variable_path(text: &str) -> Result<VariablePath, String> {
 
 fn assignment(text: &str) -> Result<(VariablePath, String), String> {
     parse_assignment(text).map_err(|e| e.to_string())
+}
+
+fn member_step(text: &str) -> Result<(String, f64), String> {
+    let (name, seconds) = text
+        .split_once('=')
+        .ok_or_else(|| format!("\"{text}\" is not of the form instance=seconds"))?;
+    let step: f64 = seconds
+        .trim()
+        .parse()
+        .map_err(|_| format!("\"{seconds}\" in \"{text}\" is not a number of seconds"))?;
+    Ok((name.trim().to_string(), step))
 }
 
 fn connection(text: &str) -> Result<Connection, String> {
@@ -488,6 +505,9 @@ fn run(args: RunArgs, interrupts: &Interrupts) -> Result<ExitCode, Failure> {
     if let Some(stop) = args.stop {
         sim.stop_time(stop);
     }
+    for (name, step_s) in &args.member_steps {
+        sim.member_step(name, *step_s);
+    }
     if let Some(until) = args.until.clone() {
         sim.until(StopCondition(until));
     }
@@ -597,6 +617,12 @@ fn run(args: RunArgs, interrupts: &Interrupts) -> Result<ExitCode, Failure> {
         summary.final_time_s,
         elapsed.as_secs_f64()
     );
+    for (name, step_s) in session.slower_members() {
+        println!(
+            "{name} stepped every {step_s} s (its member step or sample period; docs/master.md, \
+             \"Member steps\")"
+        );
+    }
     if let Some(report) = &summary.realtime {
         println!("{report}");
     }

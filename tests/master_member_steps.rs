@@ -2,7 +2,8 @@
 //! declares itself sampled at its `sample_period` (a vendor annotation of its
 //! modelDescription.xml), so the master steps it every T_s while the plant steps every
 //! 10 ms; every value of every row must be what stepping both every 10 ms gives, in both
-//! orders. A step given with `member_step` overrides the annotation; one that is not a whole
+//! orders, with the FMI 2.0 and the FMI 3.0 FMUs. A step given with `member_step` overrides
+//! the annotation; one that is not a whole
 //! multiple of the communication step is refused. Needs dist/ (scripts/dist).
 
 use std::path::Path;
@@ -31,9 +32,21 @@ fn closed_loop(
     stop_s: f64,
     recorded: &[&str],
 ) -> CoSimulation {
+    closed_loop_of("", path, order, step_s, stop_s, recorded)
+}
+
+/// [`closed_loop`] with the FMUs of `dist/<folder>` (`""` for FMI 2.0, `"fmi3/"`).
+fn closed_loop_of(
+    folder: &str,
+    path: &str,
+    order: Order,
+    step_s: f64,
+    stop_s: f64,
+    recorded: &[&str],
+) -> CoSimulation {
     let mut sim = CoSimulation::new();
-    sim.add("controller", dist("SmrcController.fmu")).unwrap();
-    sim.add("plant", dist("CiscreaAuv.fmu")).unwrap();
+    sim.add("controller", dist(&format!("{folder}SmrcController.fmu"))).unwrap();
+    sim.add("plant", dist(&format!("{folder}CiscreaAuv.fmu"))).unwrap();
     sim.connect_by_name()
         .set_assignment(&format!("controller.path={path}"))
         .unwrap()
@@ -75,10 +88,12 @@ fn assert_same_bits(a: &SimulationResult, b: &SimulationResult, what: &str) {
 
 #[test]
 fn the_sampled_controller_is_stepped_at_its_samples_and_computes_every_row_to_the_bit() {
-    for (path, stop_s) in [("benchmark", 45.0), ("lawnmower", 40.0), ("square", 30.05)] {
+    let cases = [("", "benchmark", 45.0), ("", "lawnmower", 40.0), ("", "square", 30.05)];
+    let fmi3 = [("fmi3/", "benchmark", 45.0), ("fmi3/", "square", 30.05)];
+    for (folder, path, stop_s) in cases.into_iter().chain(fmi3) {
         for order in [Order::GaussSeidel, Order::Jacobi] {
-            let what = format!("{path}, {order:?}, to {stop_s} s");
-            let sim = closed_loop(path, order, STEP_S, stop_s, &[]);
+            let what = format!("{folder}{path}, {order:?}, to {stop_s} s");
+            let sim = closed_loop_of(folder, path, order, STEP_S, stop_s, &[]);
             let (sampled, every) = run(&sim);
             assert_eq!(every, [10, 1], "{what}: the controller every T_s, the plant every h");
             let mut every_step = sim.clone();

@@ -131,4 +131,9 @@
     <InitialUnknown valueReference="115"/>
     <InitialUnknown valueReference="116"/>
   </ModelStructure>
+  <Annotations>
+    <Annotation type="cosim-master">
+      <Sampling periodVariable="sample_period"/>
+    </Annotation>
+  </Annotations>
 </fmiModelDescription>

@@ -90,6 +90,39 @@ pub struct ModelDescription {
     pub model_variables: ModelVariables,
     #[serde(rename = "ModelStructure", default)]
     pub model_structure: ModelStructure,
+    #[serde(rename = "Annotations")]
+    pub annotations: Option<Annotations>,
+}
+
+/// `<Annotations>` of the root (spec 2.4.1, `fmi3Annotation.xsd`, after ModelStructure): data
+/// of particular tools, one `<Annotation type=...>` each.
+#[serde_with::skip_serializing_none]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Annotations {
+    #[serde(rename = "Annotation", default)]
+    pub annotations: Vec<Annotation>,
+}
+
+/// `<Annotation type=...>` of [`Annotations`]: of its content only what this workspace's
+/// master reads (FMI 2.0's [`crate::fmi2::MASTER_TOOL`], the same `<Sampling>`) is modelled;
+/// other tools' elements are skipped.
+#[serde_with::skip_serializing_none]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Annotation {
+    #[serde(rename = "@type")]
+    pub tool: String,
+    #[serde(rename = "Sampling")]
+    pub sampling: Option<crate::fmi2::Sampling>,
+}
+
+impl ModelDescription {
+    /// The name of the Real parameter that holds the sample period of an FMU that declares
+    /// itself sampled (as FMI 2.0's [`crate::fmi2::ModelDescription::sampling_period_variable`]).
+    pub fn sampling_period_variable(&self) -> Option<&str> {
+        let annotations = &self.annotations.as_ref()?.annotations;
+        let tool = annotations.iter().find(|a| a.tool == crate::fmi2::MASTER_TOOL)?;
+        Some(tool.sampling.as_ref()?.period_variable.as_str())
+    }
 }
 
 /// `<ModelExchange>` (spec 3.4).

@@ -412,3 +412,22 @@ fn a_sampled_model_names_its_period_in_the_masters_annotation() {
         );
     }
 }
+
+/// `#[fmu(sampled_by = "...")]` of the derive, for a model whose period is a field.
+#[derive(fmu_model::FmuInterface)]
+#[fmu(step_size = 0.01, sampled_by = "period")]
+#[allow(dead_code)]
+struct Sampled {
+    #[fmu(parameter, unit = "s", min = 1e-3, start = 0.1, description = "Sample period")]
+    period: f64,
+    #[fmu(output, description = "The sampled output")]
+    y: f64,
+}
+
+#[test]
+fn the_derive_declares_a_sampled_model() {
+    assert_eq!(Sampled::info().sample_period_parameter.as_deref(), Some("period"));
+    let xml = fmu_exporter::model_description_xml::<Sampled>().expect("a valid declaration");
+    let description = fmi2::parse(&xml).unwrap();
+    assert_eq!(description.sampling_period_variable(), Some("period"));
+}

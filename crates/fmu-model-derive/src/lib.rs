@@ -65,6 +65,7 @@ struct ModelAttributes {
     log_categories: Vec<(LitStr, LitStr)>,
     documentation: Option<LitStr>,
     needs_resources: bool,
+    sampled_by: Option<LitStr>,
     continuous_states: Option<Expr>,
 }
 
@@ -120,6 +121,7 @@ fn model_attributes(input: &DeriveInput) -> syn::Result<ModelAttributes> {
                 "step_size" => model.step_size = Some(meta.value()?.parse()?),
                 "tolerance" => model.tolerance = Some(meta.value()?.parse()?),
                 "needs_resources" => model.needs_resources = true,
+                "sampled_by" => model.sampled_by = Some(meta.value()?.parse()?),
                 "continuous_states" => model.continuous_states = Some(meta.value()?.parse()?),
                 "log_category" => {
                     let (mut name, mut description) = (None, None);
@@ -146,7 +148,8 @@ fn model_attributes(input: &DeriveInput) -> syn::Result<ModelAttributes> {
                     return Err(meta.error(
                         "unknown model attribute; expected model_identifier, model_name, \
                          description, documentation, start_time, stop_time, step_size, \
-                         tolerance, log_category(..), needs_resources or continuous_states",
+                         tolerance, log_category(..), needs_resources, sampled_by or \
+                         continuous_states",
                     ));
                 }
             }
@@ -418,6 +421,9 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     }
     if model.needs_resources {
         info.extend(quote!(info.needs_resources = true;));
+    }
+    if let Some(parameter) = &model.sampled_by {
+        info.extend(quote!(info.sample_period_parameter = Some(#parameter.into());));
     }
 
     // After the fields: the states and their derivatives take the next value references.

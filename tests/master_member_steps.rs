@@ -23,20 +23,9 @@ fn dist(name: &str) -> Fmu {
     Fmu::load(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// The closed loop on `path` with SMRC on, at `step_s`, to `stop_s`, every output recorded
-/// unless `recorded` names some.
+/// The closed loop of the FMUs of `dist/<folder>` (`""` for FMI 2.0, `"fmi3/"`) on `path`
+/// with SMRC on, at `step_s`, to `stop_s`, every output recorded unless `recorded` names some.
 fn closed_loop(
-    path: &str,
-    order: Order,
-    step_s: f64,
-    stop_s: f64,
-    recorded: &[&str],
-) -> CoSimulation {
-    closed_loop_of("", path, order, step_s, stop_s, recorded)
-}
-
-/// [`closed_loop`] with the FMUs of `dist/<folder>` (`""` for FMI 2.0, `"fmi3/"`).
-fn closed_loop_of(
     folder: &str,
     path: &str,
     order: Order,
@@ -93,7 +82,7 @@ fn the_sampled_controller_is_stepped_at_its_samples_and_computes_every_row_to_th
     for (folder, path, stop_s) in cases.into_iter().chain(fmi3) {
         for order in [Order::GaussSeidel, Order::Jacobi] {
             let what = format!("{folder}{path}, {order:?}, to {stop_s} s");
-            let sim = closed_loop_of(folder, path, order, STEP_S, stop_s, &[]);
+            let sim = closed_loop(folder, path, order, STEP_S, stop_s, &[]);
             let (sampled, every) = run(&sim);
             assert_eq!(every, [10, 1], "{what}: the controller every T_s, the plant every h");
             let mut every_step = sim.clone();
@@ -119,7 +108,7 @@ fn with_only_controller_outputs_recorded_the_rows_are_the_same() {
     // Then the plant's outputs are read only before the controller's steps.
     let recorded = ["controller.tracking_error", "controller.lambda", "controller.path_complete"];
     for order in [Order::GaussSeidel, Order::Jacobi] {
-        let sim = closed_loop("benchmark", order, STEP_S, 45.0, &recorded);
+        let sim = closed_loop("", "benchmark", order, STEP_S, 45.0, &recorded);
         let mut every_step = sim.clone();
         every_step.member_step("controller", STEP_S);
         let what = format!("{order:?}, controller outputs only");
@@ -137,7 +126,7 @@ fn the_controllers_step_follows_its_sample_period_where_it_is_a_whole_multiple()
         (0.1, 0.1, 1),   // the communication step is the sample period
         (0.1, 0.2, 1),   // longer than the sample period
     ] {
-        let mut sim = closed_loop("benchmark", Order::GaussSeidel, step_s, 5.0, &[]);
+        let mut sim = closed_loop("", "benchmark", Order::GaussSeidel, step_s, 5.0, &[]);
         sim.set_assignment(&format!("controller.sample_period={period_s}")).unwrap();
         let (sampled, every) = run(&sim);
         assert_eq!(every, [expected, 1], "sample period {period_s} s at a step of {step_s} s");
@@ -151,14 +140,14 @@ fn the_controllers_step_follows_its_sample_period_where_it_is_a_whole_multiple()
 #[test]
 fn a_member_step_that_is_not_a_whole_multiple_is_refused() {
     for step_s in [0.015, 0.005, 0.0, -0.1, f64::NAN] {
-        let mut sim = closed_loop("benchmark", Order::GaussSeidel, STEP_S, 1.0, &[]);
+        let mut sim = closed_loop("", "benchmark", Order::GaussSeidel, STEP_S, 1.0, &[]);
         sim.member_step("controller", step_s);
         match sim.run() {
             Err(CoSimError::BadMemberStep { instance, .. }) => assert_eq!(instance, "controller"),
             other => panic!("a member step of {step_s} s: {other:?}"),
         }
     }
-    let mut sim = closed_loop("benchmark", Order::GaussSeidel, STEP_S, 1.0, &[]);
+    let mut sim = closed_loop("", "benchmark", Order::GaussSeidel, STEP_S, 1.0, &[]);
     sim.member_step("nobody", SAMPLE_PERIOD_S);
     assert!(matches!(sim.run(), Err(CoSimError::UnknownInstance(name)) if name == "nobody"));
 }

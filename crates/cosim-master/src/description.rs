@@ -418,14 +418,9 @@ fn scalar_view(
             .as_ref()
             .map(|c| fmi2::LogCategories { categories: c.categories.clone() }),
         default_experiment: document.default_experiment,
-        vendor_annotations: document.sampling_period_variable().map(|period| {
-            fmi2::VendorAnnotations {
-                tools: vec![fmi2::Tool {
-                    name: fmi2::MASTER_TOOL.to_string(),
-                    sampling: Some(fmi2::Sampling { period_variable: period.to_string() }),
-                }],
-            }
-        }),
+        vendor_annotations: document
+            .sampling_period_variable()
+            .map(fmi2::VendorAnnotations::sampled_by),
         model_variables: fmi2::ModelVariables { variables },
         ..Default::default()
     };

@@ -397,7 +397,10 @@ pub fn belongs(function: Function, interface: Interface) -> bool {
 /// belongs to that interface (or to both).
 #[cold]
 pub fn interface_refusal(function: Function, interface: Interface) -> Option<String> {
-    let own = function.interface().filter(|&own| own != interface)?;
+    if belongs(function, interface) {
+        return None;
+    }
+    let own = function.interface()?;
     let kind = match own {
         Interface::CoSimulation => "Co-Simulation",
         Interface::ModelExchange => "Model Exchange",

@@ -355,13 +355,36 @@ pub struct Sampling {
     pub period_variable: String,
 }
 
+impl Sampling {
+    /// The period variable of the [`MASTER_TOOL`]'s sampling among tool annotations given as
+    /// (tool name, its sampling): FMI 2.0's `<Tool>` and FMI 3.0's `<Annotation>` alike.
+    pub(crate) fn of_master<'a>(
+        annotations: impl IntoIterator<Item = (&'a str, Option<&'a Sampling>)>,
+    ) -> Option<&'a str> {
+        let (_, sampling) = annotations.into_iter().find(|(tool, _)| *tool == MASTER_TOOL)?;
+        Some(sampling?.period_variable.as_str())
+    }
+}
+
+impl VendorAnnotations {
+    /// The [`MASTER_TOOL`]'s annotation of an FMU sampled with the period `period_variable`
+    /// holds.
+    pub fn sampled_by(period_variable: &str) -> VendorAnnotations {
+        VendorAnnotations {
+            tools: vec![Tool {
+                name: MASTER_TOOL.to_string(),
+                sampling: Some(Sampling { period_variable: period_variable.to_string() }),
+            }],
+        }
+    }
+}
+
 impl ModelDescription {
     /// The name of the Real parameter that holds the sample period of an FMU that declares
     /// itself sampled ([`Sampling`], in the [`MASTER_TOOL`]'s annotation).
     pub fn sampling_period_variable(&self) -> Option<&str> {
         let tools = &self.vendor_annotations.as_ref()?.tools;
-        let tool = tools.iter().find(|t| t.name == MASTER_TOOL)?;
-        Some(tool.sampling.as_ref()?.period_variable.as_str())
+        Sampling::of_master(tools.iter().map(|t| (t.name.as_str(), t.sampling.as_ref())))
     }
 }
 

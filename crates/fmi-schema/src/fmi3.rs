@@ -115,13 +115,29 @@ pub struct Annotation {
     pub sampling: Option<crate::fmi2::Sampling>,
 }
 
+impl Annotations {
+    /// The master's annotation of an FMU sampled with the period `period_variable` holds
+    /// (as FMI 2.0's [`crate::fmi2::VendorAnnotations::sampled_by`]).
+    pub fn sampled_by(period_variable: &str) -> Annotations {
+        Annotations {
+            annotations: vec![Annotation {
+                tool: crate::fmi2::MASTER_TOOL.to_string(),
+                sampling: Some(crate::fmi2::Sampling {
+                    period_variable: period_variable.to_string(),
+                }),
+            }],
+        }
+    }
+}
+
 impl ModelDescription {
     /// The name of the Real parameter that holds the sample period of an FMU that declares
     /// itself sampled (as FMI 2.0's [`crate::fmi2::ModelDescription::sampling_period_variable`]).
     pub fn sampling_period_variable(&self) -> Option<&str> {
         let annotations = &self.annotations.as_ref()?.annotations;
-        let tool = annotations.iter().find(|a| a.tool == crate::fmi2::MASTER_TOOL)?;
-        Some(tool.sampling.as_ref()?.period_variable.as_str())
+        crate::fmi2::Sampling::of_master(
+            annotations.iter().map(|a| (a.tool.as_str(), a.sampling.as_ref())),
+        )
     }
 }
 

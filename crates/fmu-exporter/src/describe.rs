@@ -79,23 +79,14 @@ pub fn build(info: &ModelInfo, variables: &[Variable]) -> Result<ModelDescriptio
             tolerance: experiment.tolerance,
             step_size: Some(experiment.step_size),
         }),
-        vendor_annotations: vendor_annotations(info),
+        vendor_annotations: info
+            .sample_period_parameter
+            .as_deref()
+            .map(fmi2::VendorAnnotations::sampled_by),
         model_variables: fmi2::ModelVariables {
             variables: variables.iter().map(|v| scalar_variable(v, variables, &types)).collect(),
         },
         model_structure: model_structure(variables),
-    })
-}
-
-/// The workspace master's annotation of a sampled model ([`ModelInfo::sample_period_parameter`]),
-/// if it is one.
-pub(crate) fn vendor_annotations(info: &ModelInfo) -> Option<fmi2::VendorAnnotations> {
-    let parameter = info.sample_period_parameter.as_ref()?;
-    Some(fmi2::VendorAnnotations {
-        tools: vec![fmi2::Tool {
-            name: fmi2::MASTER_TOOL.to_string(),
-            sampling: Some(fmi2::Sampling { period_variable: parameter.to_string() }),
-        }],
     })
 }
 

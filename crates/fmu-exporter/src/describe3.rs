@@ -114,14 +114,7 @@ pub fn build(info: &ModelInfo, variables: &[Variable]) -> Result<ModelDescriptio
             variables: view.iter().map(|v| variable(v, &view, variables, &types)).collect(),
         },
         model_structure: model_structure(&view, variables),
-        annotations: info.sample_period_parameter.as_ref().map(|parameter| fmi3::Annotations {
-            annotations: vec![fmi3::Annotation {
-                tool: fmi_schema::fmi2::MASTER_TOOL.to_string(),
-                sampling: Some(fmi_schema::fmi2::Sampling {
-                    period_variable: parameter.to_string(),
-                }),
-            }],
-        }),
+        annotations: info.sample_period_parameter.as_deref().map(fmi3::Annotations::sampled_by),
     })
 }
 

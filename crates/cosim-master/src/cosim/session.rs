@@ -15,7 +15,7 @@ use super::values::{Copies, Sent, Values};
 use super::{CoSimulation, Order, Recording, StopCondition, VariablePath};
 use crate::description::Variable;
 use crate::error::{CoSimError, FailureStatus, FmuError, LogExcerpt};
-use crate::loader::{Instance, StepStatus};
+use crate::loader::{Fmu, Instance, StepStatus};
 use crate::pacing::{Clock, Pacer, WallClock};
 use crate::value::Value;
 
@@ -36,6 +36,35 @@ pub struct StepPlan {
     pub step_s: f64,
     /// The last step, s: h, or shorter so that the run ends at the stop time exactly.
     pub last_s: f64,
+}
+
+impl StepPlan {
+    /// The last step is a whole h (within [`STEP_COUNT_TOLERANCE`]).
+    fn last_is_full(&self) -> bool {
+        ((self.last_s - self.step_s) / self.step_s).abs() <= STEP_COUNT_TOLERANCE
+    }
+
+    /// A member stepped every `n` steps makes only steps of n h: the run is a whole number
+    /// of them.
+    fn whole_in_steps_of(&self, n: u64) -> bool {
+        self.steps.is_multiple_of(n) && self.last_is_full()
+    }
+}
+
+/// n if `step_s` is a whole multiple n >= 1 of `base_s` (within [`STEP_COUNT_TOLERANCE`],
+/// n at most `u32::MAX`): a member step of n communication steps.
+fn whole_multiple(step_s: f64, base_s: f64) -> Option<u64> {
+    let n = (step_s / base_s).round();
+    let whole = step_s.is_finite()
+        && n >= 1.0
+        && n <= f64::from(u32::MAX)
+        && ((step_s - n * base_s) / step_s).abs() <= STEP_COUNT_TOLERANCE;
+    whole.then_some(n as u64)
+}
+
+/// `fmu` takes steps of any size (`canHandleVariableCommunicationStepSize`).
+fn variable_step(fmu: &Fmu) -> bool {
+    fmu.description().co_simulation().can_handle_variable_communication_step_size
 }
 
 /// A variable of a session's instance, resolved once: set it with [`Session::set`].
@@ -114,11 +143,9 @@ pub struct Session {
     /// The value reference of the sample period parameter of each member that declares
     /// itself sampled (`fmi2::Sampling`) and has no member step given.
     sampled: Vec<Option<u32>>,
-    /// Each member's outputs are read after each of its steps: recorded, the stop condition,
-    /// or a member with its own step in the current run.
+    /// Each member's outputs are read after each of its steps: recorded, or the stop
+    /// condition's (and, see [`Session::read_outputs`], a member with its own step).
     read_always: Vec<bool>,
-    /// `read_always` but for the members' own steps.
-    read_always_given: Vec<bool>,
     /// The members each member feeds, and whether they get their inputs in the same macro
     /// step after it (Gauss-Seidel, later in the step order) rather than in the next one.
     consumers: Vec<Vec<(usize, bool)>>,
@@ -208,18 +235,12 @@ fn member_every(sim: &CoSimulation, step_s: f64) -> Result<Vec<Option<u64>>, CoS
             .iter()
             .position(|(n, _)| n == name)
             .ok_or_else(|| CoSimError::UnknownInstance(name.clone()))?;
-        let n = (member_s / step_s).round();
-        let whole = member_s.is_finite()
-            && n >= 1.0
-            && ((member_s - n * step_s) / member_s).abs() <= STEP_COUNT_TOLERANCE;
-        if !whole || n > u32::MAX as f64 {
-            return Err(CoSimError::BadMemberStep {
-                instance: name.clone(),
-                step_s: *member_s,
-                base_s: step_s,
-            });
-        }
-        every[member] = Some(n as u64);
+        let n = whole_multiple(*member_s, step_s).ok_or_else(|| CoSimError::BadMemberStep {
+            instance: name.clone(),
+            step_s: *member_s,
+            base_s: step_s,
+        })?;
+        every[member] = Some(n);
     }
     Ok(every)
 }
@@ -352,15 +373,13 @@ impl Session {
                 (given.is_none() && real_parameter).then(|| variable.value_reference())
             })
             .collect();
-        let mut read_always_given = vec![false; count];
+        let mut read_always = vec![false; count];
         for column in &columns {
-            read_always_given[column.member] = true;
+            read_always[column.member] = true;
         }
         if let Some(until) = &until {
-            read_always_given[until.member] = true;
+            read_always[until.member] = true;
         }
-        let read_always =
-            read_always_given.iter().zip(&every).map(|(&given, &n)| given || n > 1).collect();
         let mut position = vec![0; count];
         for (p, &member) in order.iter().enumerate() {
             position[member] = p;
@@ -399,7 +418,6 @@ impl Session {
             given_every,
             sampled,
             read_always,
-            read_always_given,
             consumers,
             inputs,
             links,
@@ -594,11 +612,9 @@ impl Session {
         }
         let steps = steps as u64;
         let last_start = start + (steps - 1) as f64 * h;
-        let last_s = stop - last_start;
-        if ((last_s - h) / h).abs() > STEP_COUNT_TOLERANCE
-            && let Some((name, _)) = self.sim.members.iter().find(|(_, fmu)| {
-                !fmu.description().co_simulation().can_handle_variable_communication_step_size
-            })
+        let plan = StepPlan { steps, step_s: h, last_s: stop - last_start };
+        if !plan.last_is_full()
+            && let Some((name, _)) = self.sim.members.iter().find(|(_, fmu)| !variable_step(fmu))
         {
             return Err(CoSimError::FixedStepOnly {
                 instance: name.clone(),
@@ -612,11 +628,7 @@ impl Session {
         for (member, n) in self.given_every.iter().enumerate() {
             let Some(n) = *n else { continue };
             let (name, fmu) = &self.sim.members[member];
-            let whole = steps.is_multiple_of(n) && ((last_s - h) / h).abs() <= STEP_COUNT_TOLERANCE;
-            if n > 1
-                && !whole
-                && !fmu.description().co_simulation().can_handle_variable_communication_step_size
-            {
+            if n > 1 && !plan.whole_in_steps_of(n) && !variable_step(fmu) {
                 let member_s = n as f64 * h;
                 let last_start = start + (steps.div_ceil(n) - 1) as f64 * member_s;
                 return Err(CoSimError::FixedStepOnly {
@@ -629,7 +641,7 @@ impl Session {
                 });
             }
         }
-        Ok(StepPlan { steps, step_s: h, last_s })
+        Ok(plan)
     }
 
     /// The assignments, fmi2SetupExperiment, fmi2EnterInitializationMode, then
@@ -670,25 +682,10 @@ impl Session {
             let Some(vr) = self.sampled[member] else { continue };
             let mut period = [0.0];
             self.instances[member].get_real(&[vr], &mut period)?;
-            let n = (period[0] / plan.step_s).round();
-            let whole = period[0].is_finite()
-                && n >= 2.0
-                && n <= f64::from(u32::MAX)
-                && ((period[0] - n * plan.step_s) / period[0]).abs() <= STEP_COUNT_TOLERANCE;
-            let fits = |n: u64| {
-                let full_last =
-                    ((plan.last_s - plan.step_s) / plan.step_s).abs() <= STEP_COUNT_TOLERANCE;
-                (plan.steps.is_multiple_of(n) && full_last)
-                    || self.sim.members[member]
-                        .1
-                        .description()
-                        .co_simulation()
-                        .can_handle_variable_communication_step_size
-            };
-            self.every[member] = if whole && fits(n as u64) { n as u64 } else { 1 };
-        }
-        for member in 0..self.instances.len() {
-            self.read_always[member] = self.read_always_given[member] || self.every[member] > 1;
+            let fmu = &self.sim.members[member].1;
+            self.every[member] = whole_multiple(period[0], plan.step_s)
+                .filter(|&n| n >= 2 && (plan.whole_in_steps_of(n) || variable_step(fmu)))
+                .unwrap_or(1);
         }
         Ok(())
     }
@@ -932,10 +929,12 @@ impl Session {
 
     /// Reads `member`'s outputs after its step at macro step `k` if anything uses them before
     /// its next step: a recorded column or the stop condition ([`Session::read_always`]), or
-    /// an instance it feeds that gets its inputs before then. Unread outputs keep their
-    /// buffer's values, which nothing reads.
+    /// an instance it feeds that gets its inputs before then (always, for a member with its
+    /// own step: its next step is n steps away). Unread outputs keep their buffer's values,
+    /// which nothing reads.
     fn read_outputs(&mut self, member: usize, k: u64) -> Result<(), FmuError> {
         let wanted = self.read_always[member]
+            || self.every[member] > 1
             || self.consumers[member].iter().any(|&(consumer, same_step)| {
                 self.due(consumer, if same_step { k } else { k + 1 })
             });
